@@ -123,6 +123,7 @@ const EXAMPLE_KIND: Record<ScenarioName, ExperimentKind> = {
   'six-position': 'calibration',
   leveling: 'leveling',
   drift: 'drift',
+  handled: 'leveling',
   custom: 'example',
 };
 

@@ -5,19 +5,23 @@ import { DataError } from '../../core/errors.ts';
 import { formatSessionCsv } from '../../core/csv/session-csv-format.ts';
 import { PRESET_NAMES } from '../../core/sim/presets.ts';
 import { isScenarioName, SCENARIO_NAMES } from '../../core/sim/scenarios.ts';
-import { simulateScenario, type SimulateOptions } from '../../core/sim/simulate.ts';
+import { browserTimingOptions, simulateScenario, type SimulateOptions } from '../../core/sim/simulate.ts';
 
-const FLAGS = ['out', 'preset', 'seed', 'duration', 'rate', 'lat', 'height'];
+const FLAGS = ['out', 'preset', 'seed', 'duration', 'rate', 'lat', 'height', 'timing'];
+const TIMINGS = ['ideal', 'browser', 'browser-catch-up'];
 
 /**
  * `simulate SCENARIO --out FILE.csv [...]`: writes a simulated session CSV (with step labels)
  * and prints the truth (calibration-profile layout + noise coefficients) as JSON.
  * --duration is the total length for static/drift and the still time per pose for
- * six-position/leveling. The custom scenario needs data and is not offered here.
+ * six-position/leveling (handled: the still time after the handling). The custom scenario needs data and is not offered here.
+ * --timing browser stamps events as a phone browser does (docs/timing.md): dispatch jitter
+ * 0.5 ms at 0.1 ms resolution, 2 % of events up to 3 frames late, missed ticks coalesced
+ * (browser-catch-up: fired right after the late event instead).
  */
 export const simulateCommand: CliCommand = {
   name: 'simulate',
-  usage: 'simulate SCENARIO --out FILE.csv [--preset NAME] [--seed N] [--duration S] [--rate HZ] [--lat DEG] [--height M]',
+  usage: 'simulate SCENARIO --out FILE.csv [--preset NAME] [--seed N] [--duration S] [--rate HZ] [--lat DEG] [--height M] [--timing ideal|browser|browser-catch-up]',
   summary: 'write a simulated session (virtual phone with a known error model) and print its truth',
   async run(args) {
     rejectUnknownFlags(args, FLAGS);
@@ -54,9 +58,13 @@ function numericOptions(args: Parameters<CliCommand['run']>[0], scenario: string
   if (duration !== undefined && !(duration > 0)) throw new UsageError(`--duration must be > 0 s, got ${duration}`);
   if (rate !== undefined && !(rate > 0 && rate <= 10000)) throw new UsageError(`--rate must be in (0, 10000] Hz, got ${rate}`);
   if (lat !== undefined && !(Math.abs(lat) <= 90)) throw new UsageError(`--lat must be in [-90, 90] degrees, got ${lat}`);
+  const timing = stringFlag(args, 'timing') ?? 'ideal';
+  if (!TIMINGS.includes(timing)) throw new UsageError(`unknown --timing "${timing}"; one of ${TIMINGS.join(', ')}`);
   const o: SimulateOptions = { seed, rateHz: rate, latDeg: lat, heightM: height };
+  if (timing !== 'ideal') Object.assign(o, browserTimingOptions(rate ?? 60, timing === 'browser-catch-up'));
   if (duration !== undefined) {
     if (scenario === 'static' || scenario === 'drift') o.durationS = duration;
+    else if (scenario === 'handled') o.stillAfterS = duration;
     else o.holdS = duration;
   }
   return o;

@@ -8,7 +8,7 @@ import { Timeline } from './timeline.ts';
  * would have created. Unlabelled transitions separate the steps. Step windows are inset by
  * SETTLE_S so that no labelled sample carries motion (sample-and-hold, jitter).
  */
-export const SCENARIO_NAMES = ['static', 'six-position', 'leveling', 'drift', 'custom'] as const;
+export const SCENARIO_NAMES = ['static', 'six-position', 'leveling', 'drift', 'handled', 'custom'] as const;
 export type ScenarioName = (typeof SCENARIO_NAMES)[number];
 
 export const SIX_POSITION_POSES: readonly PoseName[] = ['x_up', 'x_down', 'y_up', 'y_down', 'z_up', 'z_down'];
@@ -51,6 +51,9 @@ export interface ScenarioParams {
   pose?: PoseSpec;
   /** Heading for named poses, degrees (default 0: device y axis to north when level). */
   headingDeg?: number;
+  /** handled: still time before and after the handling, s (default 10 and 20). */
+  stillBeforeS?: number;
+  stillAfterS?: number;
   /** custom: the sequence. */
   items?: CustomItem[];
 }
@@ -77,6 +80,8 @@ export function planScenario(name: ScenarioName, p: ScenarioParams = {}): Scenar
       return planLeveling(p);
     case 'drift':
       return planDrift(p);
+    case 'handled':
+      return planHandled(p);
     case 'custom':
       return planCustom(p);
   }
@@ -154,6 +159,39 @@ function planDrift(p: ScenarioParams): ScenarioPlan {
   const b = new Builder(tl);
   b.labelled('drift', () => tl.hold(durationS));
   return { name: 'drift', timeline: tl, steps: b.steps, durationS, description: `drift test: ${durationS} s quasi-level` };
+}
+
+/**
+ * A phone lying still, picked up and handled, put back: still for `stillBeforeS` (default 10 s),
+ * ~7 s of turns about the up axis and tilts about x with peak rates of 100–280 °/s (the smooth
+ * profile peaks at 2·angle/duration), back to the same pose, still for `stillAfterS` (20 s).
+ * No labelled steps (a plain recording). Truth for the stillness tests (docs/stillness.md):
+ * the motion lies in [stillBeforeS, stillBeforeS + HANDLED_MOTION_S].
+ */
+export const HANDLED_MOTION_S = 7.2;
+
+function planHandled(p: ScenarioParams): ScenarioPlan {
+  const before = p.stillBeforeS ?? 10;
+  const after = p.stillAfterS ?? 20;
+  const c0 = poseDcm(p.pose ?? 'z_up', p.headingDeg ?? 0);
+  const tl = new Timeline(c0);
+  const deg = degToRad;
+  tl.hold(before);
+  tl.turnAboutUp(deg(90), 1); // peak 180 °/s
+  tl.rotate([1, 0, 0], deg(40), 0.6); // 133 °/s
+  tl.turnAboutUp(deg(-180), 1.3); // 277 °/s
+  tl.hold(0.3);
+  tl.rotate([1, 0, 0], deg(-40), 0.8); // 100 °/s
+  tl.turnAboutUp(deg(150), 1.5); // 200 °/s
+  tl.moveTo(c0, before + HANDLED_MOTION_S - tl.endS); // back to the start pose
+  tl.hold(after);
+  return {
+    name: 'handled',
+    timeline: tl,
+    steps: [],
+    durationS: tl.endS,
+    description: `handled: still ${before} s, turned and tilted at 100–280 °/s for ${HANDLED_MOTION_S} s, still ${after} s`,
+  };
 }
 
 function planCustom(p: ScenarioParams): ScenarioPlan {
