@@ -1,10 +1,10 @@
 import { closeSync, createReadStream, openSync, fstatSync, readSync } from 'node:fs';
-import { stat } from 'node:fs/promises';
-import { basename } from 'node:path';
-import { DataError } from '../core/errors.ts';
+import { readdir, realpath, stat } from 'node:fs/promises';
+import { basename, join, resolve } from 'node:path';
+import { DataError, isDataError } from '../core/errors.ts';
 import type { Recording } from '../core/recording/recording.ts';
 import { SessionCsvParser } from '../core/csv/session-csv-parse.ts';
-import { createImporter, detectFormat } from '../core/import/import.ts';
+import { createFolderImporter, createImporter, detectFormat, type FolderImporter } from '../core/import/import.ts';
 import { IMPORT_TEXTS as T } from '../core/import/texts.ts';
 
 /**
@@ -36,14 +36,31 @@ export async function readWithImporter(path: string, name = basename(path)): Pro
   return importer.finish();
 }
 
+/**
+ * Any path the app can import: a file (see `importers`) or a folder holding an unzipped phyphox
+ * or Sensor Logger export (`readFolder`). Every problem with the input, including the file
+ * system's (missing, unreadable, a symlink loop, a pipe), is a DataError naming the path.
+ */
 export async function loadRecording(path: string): Promise<Recording> {
-  const name = basename(path);
-  let size: number;
+  const name = basename(resolve(path));
   try {
-    size = (await stat(path)).size;
-  } catch {
-    throw new DataError({ file: name, text: T('fileMissing') });
+    return await loadPath(path, name);
+  } catch (e) {
+    throw isDataError(e) ? e : fsProblem(e, name);
   }
+}
+
+async function loadPath(path: string, name: string): Promise<Recording> {
+  let st: Awaited<ReturnType<typeof stat>>;
+  try {
+    st = await stat(path);
+  } catch (e) {
+    if ((e as NodeJS.ErrnoException).code === 'ENOENT') throw new DataError({ file: name, text: T('fileMissing') });
+    throw fsProblem(e, name);
+  }
+  if (st.isDirectory()) return readFolder(path, name);
+  if (!st.isFile()) throw new DataError({ file: name, text: T('notRegularFile') });
+  const size = st.size;
   if (size === 0) throw new DataError({ file: name, text: T('fileEmpty') });
   const head = await readHead(path, 4096);
   for (const imp of importers) if (imp.sniff(name, head)) return imp.read(path);
@@ -51,6 +68,71 @@ export async function loadRecording(path: string): Promise<Recording> {
     throw new DataError({ file: name, text: T('zipNeitherShort') });
   }
   return readSessionCsv(path, name);
+}
+
+/** Deeper than this below the given folder is not looked at (an export has meta/ one level down). */
+const MAX_FOLDER_DEPTH = 3;
+
+/**
+ * A folder: every regular file under it (sorted, subfolders to MAX_FOLDER_DEPTH, each real
+ * folder once, so a symlink loop ends) streamed into core's folder importer, which reads the
+ * CSVs with the same entry parser as a ZIP's and decides what export it is.
+ */
+export async function readFolder(path: string, name = basename(resolve(path))): Promise<Recording> {
+  const importer = createFolderImporter(name);
+  await walk(importer, path, '', name, 0, new Set());
+  return importer.finish();
+}
+
+async function walk(imp: FolderImporter, dir: string, rel: string, name: string, depth: number, seen: Set<string>): Promise<void> {
+  const real = await realpath(dir);
+  if (seen.has(real)) return;
+  seen.add(real);
+  const entries = (await readdir(dir)).sort();
+  for (const entry of entries) {
+    const full = join(dir, entry);
+    const relPath = rel ? `${rel}/${entry}` : entry;
+    let st;
+    try {
+      st = await stat(full);
+    } catch (e) {
+      if (/\.csv$/i.test(entry)) throw fsProblem(e, `${name}/${relPath}`); // a dangling or looping link to a CSV
+      continue;
+    }
+    if (st.isDirectory()) {
+      if (depth < MAX_FOLDER_DEPTH) await walk(imp, full, relPath, name, depth + 1, seen);
+      continue;
+    }
+    if (!st.isFile()) continue;
+    const sink = imp.entry(relPath);
+    if (!sink) continue;
+    try {
+      for await (const chunk of createReadStream(full, { highWaterMark: 1 << 20 })) {
+        const b = chunk as Buffer;
+        sink.push(new Uint8Array(b.buffer, b.byteOffset, b.byteLength));
+      }
+    } catch (e) {
+      throw isDataError(e) ? e : fsProblem(e, `${name}/${relPath}`);
+    }
+    sink.finish();
+  }
+}
+
+/** A file-system error (errno code) as a DataError; anything else is a real internal error. */
+function fsProblem(e: unknown, file: string): unknown {
+  const code = (e as NodeJS.ErrnoException | undefined)?.code;
+  if (!code) return e;
+  const why: Record<string, string> = {
+    EACCES: 'permission denied',
+    EPERM: 'permission denied',
+    ELOOP: 'too many levels of symbolic links (a link loop?)',
+    ENOENT: 'no such file (a dangling link?)',
+    EISDIR: 'it is a folder',
+    ENOTDIR: 'a part of the path is not a folder',
+    EMFILE: 'too many open files',
+    EIO: 'input/output error',
+  };
+  return new DataError({ file, text: T('cannotRead', { why: why[code] ?? code }) });
 }
 
 export async function readSessionCsv(path: string, name = basename(path)): Promise<Recording> {

@@ -1,11 +1,12 @@
 import { strFromU8, strToU8 } from 'fflate';
-import { DataError } from '../errors.ts';
+import { DataError, isDataError } from '../errors.ts';
 import { MAX_EXACT, POW10 } from './fast-number.ts';
 import type { Gap, GapReason, Recording, RecordingMeta, Step } from '../recording/recording.ts';
 import { GrowableColumns } from './growable.ts';
 import { CSV_HEADER, META_KEYS } from './session-csv-format.ts';
 import type { CoreText } from '../text.ts';
 import { CSV_TEXTS as T } from './texts.ts';
+import { printable } from '../printable.ts';
 
 const HEADER_FIELDS = CSV_HEADER.split(',');
 const GAP_REASONS: GapReason[] = ['hidden', 'timestamp', 'pause', 'interrupted'];
@@ -86,8 +87,9 @@ export class SessionCsvParser {
   }
 
   finish(): Recording {
-    if (this.carry) this.lineBytes(this.carry, 0, this.carry.length);
+    const last = this.carry; // the last line, when no newline ends the file
     this.carry = null;
+    if (last) this.lastLine(last);
     if (!this.header) this.fail(T('noHeader', { expected: CSV_HEADER }));
     if (this.data.length === 0) this.fail(T('noDataRows'), undefined, this.lineNo);
     this.closeStep();
@@ -100,6 +102,23 @@ export class SessionCsvParser {
       gaps: this.gaps,
       meta: this.meta,
     };
+  }
+
+  /**
+   * The file's last line with no newline after it. After data rows, one that is not a complete
+   * row (the file ends inside it: an export cut off) is dropped with a warning in meta.extra and
+   * the rows before it are kept; only this line may be incomplete, any other bad row is an error.
+   */
+  private lastLine(b: Uint8Array): void {
+    const rows = this.data.length;
+    if (!this.header || rows === 0) return this.lineBytes(b, 0, b.length);
+    try {
+      this.lineBytes(b, 0, b.length);
+    } catch (e) {
+      if (!isDataError(e) || this.data.length !== rows) throw e;
+      const text = T('truncatedLastLine', { file: this.file ?? 'the file', line: this.lineNo });
+      this.meta.extra = { ...this.meta.extra, warning_truncated_last_line: text.text }; // English, like the importers' warnings
+    }
   }
 
   /** One line b[s, e) without its '\n'. Data rows try the byte path first. */
@@ -205,7 +224,7 @@ export class SessionCsvParser {
       (fields.length === 7 || (fields.length === 8 && fields[7] === 'step')) &&
       core.every((f, i) => fields[i] === f);
     if (!ok) {
-      this.fail(T('badHeader', { found: s.slice(0, 120), expected: CSV_HEADER }));
+      this.fail(T('badHeader', { found: printable(s, 120), expected: CSV_HEADER }));
     }
     this.header = fields;
     this.hasStep = fields.length === 8;
@@ -288,9 +307,9 @@ export class SessionCsvParser {
     if (cell === undefined || cell.trim() === '') this.fail(T('valueMissing'), field);
     const v = Number(cell);
     if (Number.isNaN(v)) {
-      this.fail(/^\s*[-+]?nan\s*$/i.test(cell) ? T('nanValue') : T('notANumber', { cell }), field);
+      this.fail(/^\s*[-+]?nan\s*$/i.test(cell) ? T('nanValue') : T('notANumber', { cell: printable(cell, 40) }), field);
     }
-    if (!Number.isFinite(v)) this.fail(T('notFinite', { cell }), field);
+    if (!Number.isFinite(v)) this.fail(T('notFinite', { cell: printable(cell, 40) }), field);
     return v;
   }
 

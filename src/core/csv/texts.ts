@@ -12,4 +12,5 @@ export const CSV_TEXTS = defineCoreTexts('csv', {
   nanValue: 'NaN is not a valid value',
   notANumber: '"{cell}" is not a number',
   notFinite: '"{cell}" is not a finite number',
+  truncatedLastLine: 'the last line of {file} (line {line}) is incomplete, as when an export is cut off: it was dropped and the complete rows before it were kept',
 });

@@ -18,8 +18,12 @@ export type Separator = ',' | '\t' | ';';
 export interface LineSink {
   /** The header (first non-empty line), cells unquoted and trimmed; `lineNo` is 1-based. */
   header(cells: string[], separator: Separator, lineNo: number): void;
-  /** One data line, split on the separator (cells not trimmed nor unquoted). */
-  row(cells: string[], lineNo: number): void;
+  /**
+   * One data line, split on the separator (cells not trimmed nor unquoted). `unterminated`: this
+   * is the file's last line and no newline ends it (an export cut off mid-row ends like this; so
+   * does a complete iOS phyphox file).
+   */
+  row(cells: string[], lineNo: number, unterminated: boolean): void;
 }
 
 export class DelimitedReader {
@@ -54,8 +58,9 @@ export class DelimitedReader {
   }
 
   private flush(): void {
-    if (this.rest.length) this.line(this.rest);
+    const rest = this.rest;
     this.rest = '';
+    if (rest.length) this.line(rest, true);
   }
 
   private text(text: string): void {
@@ -70,7 +75,7 @@ export class DelimitedReader {
     this.rest = data.slice(start);
   }
 
-  private line(raw: string): void {
+  private line(raw: string, unterminated = false): void {
     this.lineNo++;
     let s = raw.charCodeAt(raw.length - 1) === 13 ? raw.slice(0, -1) : raw;
     if (this.lineNo === 1 && s.charCodeAt(0) === 0xfeff) s = s.slice(1);
@@ -80,7 +85,7 @@ export class DelimitedReader {
       this.sink.header(splitQuoted(s, this.sep), this.sep, this.lineNo);
       return;
     }
-    this.sink.row(s.split(this.sep), this.lineNo);
+    this.sink.row(s.split(this.sep), this.lineNo, unterminated);
   }
 }
 

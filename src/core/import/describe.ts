@@ -100,10 +100,16 @@ export function describeImport(rec: Recording): ImportDescription {
   };
 }
 
-/** Which catalogue sentence each stored `warning_*` key was written from (assemble.ts, phyphox.ts). */
-const WARNING_KEYS: Record<string, 'warnAccMagnitude' | 'warnGyroBiasCorrected'> = {
+/**
+ * Which catalogue sentence each stored `warning_*` key was written from (assemble.ts, phyphox.ts,
+ * sensor-logger.ts, import.ts; a numbered key `…_2` like its first). The session CSV parser writes
+ * `warning_truncated_last_line` with the same English as `warnTruncatedLastLine`.
+ */
+const WARNING_KEYS: Record<string, 'warnAccMagnitude' | 'warnGyroBiasCorrected' | 'warnTruncatedLastLine' | 'warnAccGravitySum'> = {
   warning_acc_magnitude: 'warnAccMagnitude',
   warning_gyro_bias_corrected: 'warnGyroBiasCorrected',
+  warning_truncated_last_line: 'warnTruncatedLastLine',
+  warning_acc_gravity_sum: 'warnAccGravitySum',
 };
 
 /**
@@ -112,7 +118,7 @@ const WARNING_KEYS: Record<string, 'warnAccMagnitude' | 'warnGyroBiasCorrected'>
  * kept as it is (`stored`).
  */
 export function storedWarning(key: string, english: string): CoreText {
-  const code = WARNING_KEYS[key];
+  const code = WARNING_KEYS[key.replace(/_\d+$/, '')];
   if (code) {
     const names: string[] = [];
     const pattern = T.en[code]

@@ -1,9 +1,11 @@
 import { GrowableFloat64 } from '../csv/growable.ts';
 import { DataError } from '../errors.ts';
 import type { CoreText } from '../text.ts';
-import { mapColumns, type SensorGroup } from './columns.ts';
+import { axisOf, mapColumns, type SensorGroup } from './columns.ts';
+import { isDataError } from '../errors.ts';
 import { DelimitedReader, numberCell, splitQuoted, type LineSink, type Separator } from './delimited.ts';
 import { IMPORT_TEXTS as T } from './texts.ts';
+import { printable } from '../printable.ts';
 
 /**
  * One CSV file (a ZIP entry or a bare file) read row by row into the samples that matter.
@@ -49,6 +51,11 @@ export interface ParsedEntry {
   table?: string[][];
   iosStyle: boolean;
   lines: number;
+  /**
+   * The file's last line, unterminated and not a complete row (an export cut off mid-row), was
+   * dropped: its line number and what was wrong with it. The rows before it are kept.
+   */
+  droppedLastLine?: { line: number; why: CoreText };
 }
 
 const TABLE_NAMES = /(^|\/)(meta\/device\.csv|meta\/time\.csv|metadata\.csv)$/i;
@@ -101,8 +108,12 @@ export class EntryParser implements LineSink {
       return;
     }
     const lower = cells.map((c) => c.toLowerCase());
-    if (lower.includes('seconds_elapsed') || (lower.includes('time') && lower.includes('x'))) {
-      this.cols = ['time', 'x', 'y', 'z'].map((k) => lower.indexOf(k));
+    const slTime = lower.findIndex((c) => c === 'time' || /^time\s*\(ns\)$/.test(c));
+    if (lower.includes('seconds_elapsed') || slTime >= 0) {
+      // Sensor Logger: columns by name (`time,seconds_elapsed,z,y,x`); an axis column may also
+      // carry a name and unit (`x (rad/s)`, `GYROSCOPE X (rad/s)`): the first cell per axis letter.
+      const axis = (k: 'x' | 'y' | 'z') => cells.findIndex((c, i) => i !== slTime && (c.toLowerCase() === k || axisOf(c) === k));
+      this.cols = [slTime, axis('x'), axis('y'), axis('z')];
       if (this.cols.some((k) => k < 0)) {
         r.kind = 'ignored'; // e.g. Location.csv, Orientation.csv (qx…): not an axis file
         return;
@@ -126,12 +137,45 @@ export class EntryParser implements LineSink {
     this.timeIndex = map.timeIndex;
   }
 
-  row(cells: string[], lineNo: number): void {
+  row(cells: string[], lineNo: number, unterminated = false): void {
     const r = this.result;
+    if (unterminated && (r.kind === 'phyphox' || r.kind === 'sensor-logger')) {
+      // The last line with no newline after it: a complete row is read as usual; a row the file
+      // ends inside (too few fields, half a number, a time that went back) is dropped and noted.
+      // Every cell is checked before anything is stored, so nothing of it is kept.
+      try {
+        this.checkRow(cells, lineNo);
+      } catch (e) {
+        if (!isDataError(e) || !e.text) throw e;
+        r.droppedLastLine = { line: lineNo, why: e.text };
+        return;
+      }
+    }
     if (r.kind === 'phyphox') this.phyphoxRow(cells, lineNo);
     else if (r.kind === 'sensor-logger') this.sensorLoggerRow(cells, lineNo);
     else if (r.kind === 'table' && r.table!.length < MAX_TABLE_ROWS) {
       r.table!.push(splitQuoted(cells.join(r.separator!), r.separator!));
+    }
+  }
+
+  /** Throws the DataError the row would give, storing nothing. */
+  private checkRow(cells: string[], lineNo: number): void {
+    this.fieldCount(cells, lineNo);
+    if (this.result.kind === 'phyphox') {
+      const t = this.num(cells, this.timeIndex, lineNo);
+      for (const s of this.result.phyphox) {
+        for (const i of s.group.index) this.num(cells, i, lineNo);
+        if (t === t && t < s.lastT) this.fail(T('timeNotIncreasing', { t, last: s.lastT }), lineNo, this.result.header[this.timeIndex]);
+      }
+      return;
+    }
+    const [it, ix, iy, iz] = this.cols;
+    for (const i of [ix, iy, iz]) this.num(cells, i, lineNo);
+    const tCell = cells[it].trim().replace(/^"(.*)"$/, '$1');
+    if (tCell !== '' && !/^\d{1,30}$/.test(tCell)) this.fail(T('notEpochNs', { cell: printable(tCell, 40) }), lineNo, 'time');
+    if (tCell !== '' && this.lastNs !== -Infinity) {
+      const rel = (tCell.length > 9 ? +tCell.slice(0, -9) - this.hi0 : -this.hi0) * 1e9 + (+tCell.slice(-9) - this.lo0);
+      if (rel < this.lastNs) this.fail(T('timeNsNotIncreasing', { t: tCell }), lineNo, 'time');
     }
   }
 
@@ -147,7 +191,7 @@ export class EntryParser implements LineSink {
       this.result.decimalComma = true;
     }
     const v = numberCell(cell, this.result.decimalComma);
-    if (v === null) this.fail(T('notANumber', { cell: cell.slice(0, 40) }), lineNo, this.result.header[i]);
+    if (v === null) this.fail(T('notANumber', { cell: printable(cell, 40) }), lineNo, this.result.header[i]);
     return v;
   }
 
@@ -190,7 +234,7 @@ export class EntryParser implements LineSink {
       s.skippedRows++;
       return;
     }
-    if (!/^\d{1,30}$/.test(tCell)) this.fail(T('notEpochNs', { cell: tCell.slice(0, 40) }), lineNo, 'time');
+    if (!/^\d{1,30}$/.test(tCell)) this.fail(T('notEpochNs', { cell: printable(tCell, 40) }), lineNo, 'time');
     // Exact: split into seconds (all but the last 9 digits) and ns; both parts are exact doubles,
     // and (hi − hi0)·1e9 + (lo − lo0) is an exact integer below 2^53 (104 days).
     const hi = tCell.length > 9 ? +tCell.slice(0, -9) : 0;

@@ -37,6 +37,101 @@ interface Sink {
 
 const SNIFF_BYTES = 512;
 
+/** One file of a folder import: bytes in chunks, then `finish` (or nothing, for a skipped file). */
+export interface FolderEntrySink {
+  push(bytes: Uint8Array): void;
+  finish(): void;
+}
+
+/** A folder import: `entry(path)` per file (any order), then `finish`. */
+export interface FolderImporter {
+  /**
+   * A sink for the file at `path` (relative to the folder, `/`-separated, e.g. `meta/time.csv`),
+   * or null when the file is not read (not a CSV, a hidden or macOS metadata file): the caller
+   * then need not read its bytes.
+   */
+  entry(path: string): FolderEntrySink | null;
+  /** The Recording; throws DataError naming the folder (and file, line, field) on any problem. */
+  finish(): Recording;
+}
+
+/** Files past this many in one folder mean it is not an export folder (the CLI stops walking). */
+export const MAX_FOLDER_FILES = 500;
+
+/**
+ * An unzipped export: the same CSV files that would be inside the phyphox or Sensor Logger ZIP,
+ * read by the same entry parser and assembled by the same rules as the ZIP (`assembleEntries`);
+ * the folder takes the archive's place in names (`MyExport/Gyroscope.csv`, line, field). The
+ * CLI feeds a directory, the browser the files of a folder picker (`webkitRelativePath`, see
+ * `folderEntryPath`) or several files chosen at once.
+ */
+export function createFolderImporter(folderName: string): FolderImporter {
+  const parsers: EntryParser[] = [];
+  const skipped: string[] = [];
+  let failed: unknown = null;
+  const guard = <R>(fn: () => R): R => {
+    if (failed) throw failed;
+    try {
+      return fn();
+    } catch (e) {
+      failed = isDataError(e) ? (e.file === folderName ? e : inArchive(e as DataError, folderName)) : new DataError({ file: folderName, text: T('cannotRead', { why: e instanceof Error ? e.message : String(e) }) });
+      throw failed;
+    }
+  };
+  return {
+    entry(path) {
+      return guard(() => {
+        if (parsers.length + skipped.length >= MAX_FOLDER_FILES) {
+          throw new DataError({ file: folderName, text: T('folderTooMany', { max: MAX_FOLDER_FILES }) });
+        }
+        const name = path.replace(/\\/g, '/').replace(/^\/+/, '');
+        if (!/\.csv$/i.test(name) || /(^|\/)(__MACOSX\/|\._|\.)/.test(name)) {
+          skipped.push(name);
+          return null;
+        }
+        const parser = new EntryParser(name);
+        parsers.push(parser);
+        return {
+          push: (bytes) => guard(() => parser.push(bytes, false)),
+          finish: () => guard(() => void parser.finish()),
+        };
+      });
+    },
+    finish() {
+      return guard(() => {
+        const expected = T('folderExpected');
+        if (parsers.length === 0) {
+          if (skipped.length === 0) throw new DataError({ file: folderName, text: T('folderEmpty', { expected }) });
+          throw new DataError({ file: folderName, text: T('folderNoCsv', { names: listNames(skipped), expected }) });
+        }
+        const entries = parsers.map((p) => p.result);
+        const rec = assembleEntries(entries, folderName, 'folder');
+        if (rec) return rec;
+        throw new DataError({ file: folderName, text: T('folderNeither', { names: listNames(entries.map((e) => e.name)), expected }) });
+      });
+    },
+  };
+}
+
+/**
+ * The entry name of a file chosen with a folder picker: `webkitRelativePath` without the picked
+ * folder's own name (`MyExport/meta/time.csv` → `meta/time.csv`), so that the names are those
+ * of the ZIP's entries; a file chosen on its own keeps its name.
+ */
+export function folderEntryPath(relativePath: string, fileName: string): string {
+  if (!relativePath) return fileName;
+  const parts = relativePath.split('/');
+  return parts.length > 1 ? parts.slice(1).join('/') : relativePath;
+}
+
+/** The picked folder's name from a `webkitRelativePath` (the first component), if there is one. */
+export function folderNameOf(relativePath: string): string | undefined {
+  const parts = relativePath.split('/');
+  return parts.length > 1 ? parts[0] : undefined;
+}
+
+const listNames = (names: string[]) => (names.length > 8 ? [...names.slice(0, 8), '…'] : names).join(', ');
+
 /**
  * One entry point for the CLI and the browser worker: phyphox ZIP/CSV, Sensor Logger ZIP and
  * the app's own CSV. All-or-nothing: any problem throws a DataError naming the file (`x.zip/
@@ -106,7 +201,13 @@ function createSink(format: ImportFormat, fileName: string): Sink {
   if (format === 'inertial-lab-csv') return sessionCsvSink(fileName);
   if (format === 'phyphox-csv') {
     const p = new EntryParser(fileName);
-    return { push: (b) => p.push(b), finish: () => assemblePhyphox([p.finish()], fileName, false) };
+    return {
+      push: (b) => p.push(b),
+      finish: () => {
+        const entry = p.finish();
+        return noteDroppedLines(assemblePhyphox([entry], fileName, false), [entry], fileName, false);
+      },
+    };
   }
   const zip = new ZipReader(fileName);
   return { push: (b) => zip.push(b), finish: () => assembleZip(zip.finish().entries, fileName) };
@@ -119,19 +220,53 @@ function sessionCsvSink(fileName: string): Sink {
 
 /** The contents decide: Sensor Logger (Metadata.csv / `seconds_elapsed` files) or phyphox. */
 function assembleZip(entries: ParsedEntry[], fileName: string): Recording {
+  const rec = assembleEntries(entries, fileName, 'zip');
+  if (rec) return rec;
+  const names = entries.map((e) => e.name).slice(0, 8).join(', ');
+  throw new DataError({ file: fileName, text: T('zipNeither', { names: names || T('none'), expected: T('expectedFormats') }) });
+}
+
+/**
+ * The CSV entries of one export (a ZIP's or a folder's) → the Recording, or undefined when they
+ * are neither a Sensor Logger nor a phyphox export. Problems name `container/entry.csv`.
+ */
+export function assembleEntries(entries: ParsedEntry[], container: string, kind: 'zip' | 'folder'): Recording | undefined {
   const isSensorLogger = entries.some(
     (e) => e.kind === 'sensor-logger' || /(^|\/)metadata\.csv$/i.test(e.name),
   );
+  let rec: Recording | undefined;
   try {
-    if (isSensorLogger) return assembleSensorLogger(entries, fileName);
-    if (entries.some((e) => e.kind === 'phyphox' || /(^|\/)meta\//i.test(e.name))) {
-      return assemblePhyphox(entries, fileName, true);
+    if (isSensorLogger) rec = assembleSensorLogger(entries, container);
+    else if (entries.some((e) => e.kind === 'phyphox' || /(^|\/)meta\//i.test(e.name))) {
+      rec = assemblePhyphox(entries, container, true);
     }
   } catch (e) {
-    throw isDataError(e) && !e.file?.startsWith(fileName) ? inArchive(e as DataError, fileName) : e;
+    throw isDataError(e) && !e.file?.startsWith(container) ? inArchive(e as DataError, container) : e;
   }
-  const names = entries.map((e) => e.name).slice(0, 8).join(', ');
-  throw new DataError({ file: fileName, text: T('zipNeither', { names: names || T('none'), expected: T('expectedFormats') }) });
+  if (!rec) return undefined;
+  if (kind === 'folder') {
+    const extra = rec.meta.extra!;
+    // same rules as the ZIP; the provenance says where the files came from
+    extra.import_format = isSensorLogger ? 'sensor-logger-folder' : 'phyphox-folder';
+  }
+  return noteDroppedLines(rec, entries, container, true);
+}
+
+/**
+ * Files whose last line was cut off (entry.ts dropped it): a warning per file in meta.extra,
+ * English like the other warnings (describeImport reads them back into their code).
+ */
+function noteDroppedLines(rec: Recording, entries: ParsedEntry[], container: string, inContainer: boolean): Recording {
+  const extra = (rec.meta.extra ??= {});
+  let n = 0;
+  for (const e of entries) {
+    if (!e.droppedLastLine) continue;
+    const file = inContainer ? `${container}/${e.name}` : container;
+    const key = n === 0 ? 'warning_truncated_last_line' : `warning_truncated_last_line_${n + 1}`;
+    extra[key] = T('warnTruncatedLastLine', { file, line: e.droppedLastLine.line }).text;
+    n++;
+  }
+  return rec;
 }
 
 function concat(parts: Uint8Array[], total: number): Uint8Array {

@@ -2,8 +2,10 @@ import { DataError } from '../errors.ts';
 import type { Recording } from '../recording/recording.ts';
 import { DEG_PER_RAD, STANDARD_GRAVITY_MPS2 } from '../units.ts';
 import { assembleRecording, type StreamInfo } from './assemble.ts';
-import type { SourceUnit } from './columns.ts';
+import { axisOf, type SourceUnit } from './columns.ts';
 import type { ParsedEntry, SensorLoggerStream } from './entry.ts';
+import { GrowableFloat64 } from '../csv/growable.ts';
+import { printable } from '../printable.ts';
 import { mergeOntoAccTimes } from './merge.ts';
 import { IMPORT_TEXTS as T } from './texts.ts';
 
@@ -12,8 +14,15 @@ import { IMPORT_TEXTS as T } from './texts.ts';
  *
  * Streams, by file name (columns by header name: `time,seconds_elapsed,z,y,x`):
  * - accelerometer: AccelerometerUncalibrated.csv (gravity-inclusive, not OS-compensated), else
- *   TotalAcceleration.csv (with gravity). Accelerometer.csv has gravity removed: refused when it
- *   is the only one.
+ *   TotalAcceleration.csv (with gravity), else Accelerometer.csv + Gravity.csv: Accelerometer.csv
+ *   has gravity removed (the user acceleration; on iOS it is the only acceleration file besides
+ *   the uncalibrated one), Gravity.csv is the phone's gravity estimate in the same frame, sign and
+ *   unit (m/s², both platforms), so their sum is what the accelerometer measured
+ *   (Android: TYPE_ACCELEROMETER = TYPE_LINEAR_ACCELERATION + TYPE_GRAVITY; iOS CoreMotion:
+ *   acceleration = userAcceleration + gravity, in g × 9.80665 and with CoreMotion's sign, which
+ *   is flipped below like the other acceleration files). Gravity is linearly interpolated onto
+ *   the accelerometer's timestamps (they coincide on iOS), no extrapolation; a warning says so.
+ *   Accelerometer.csv without Gravity.csv is refused.
  * - gyroscope: GyroscopeUncalibrated.csv, else Gyroscope.csv; rad/s → deg/s; sign agrees on both
  *   platforms.
  * Conventions from Metadata.csv (`platform`, `standardisation`):
@@ -34,17 +43,20 @@ export function assembleSensorLogger(entries: ParsedEntry[], fileName: string): 
   const byName = new Map<string, ParsedEntry>();
   for (const e of entries) byName.set(baseName(e.name), e);
   const pick = (names: string[]) => names.map((n) => byName.get(n)).find((e) => e?.kind === 'sensor-logger');
-  const accEntry = pick(ACC_PREFERENCE);
+  let accEntry = pick(ACC_PREFERENCE);
   const gyroEntry = pick(GYRO_PREFERENCE);
-  if (!accEntry) throw noAccelerometer(byName, fileName);
-  if (!gyroEntry) {
-    throw new DataError({ file: fileName, text: T('slNoGyroscope') });
-  }
-  const acc = accEntry.sensorLogger!;
+  const userAcc = pick(['accelerometer']);
+  const gravity = pick(['gravity']);
+  if (!accEntry && !(userAcc && gravity)) throw noAccelerometer(byName, fileName);
+  if (!gyroEntry) throw notUnderstood(byName, GYRO_PREFERENCE, fileName) ?? new DataError({ file: fileName, text: T('slNoGyroscope') });
   const gyro = gyroEntry.sensorLogger!;
+  const summed = accEntry ? undefined : sumGravity(userAcc!, gravity!, fileName);
+  if (summed) accEntry = summed.entry;
+  const acc = accEntry!.sensorLogger!;
   for (const s of [acc, gyro]) {
     if (s.relNs.length === 0) throw new DataError({ file: `${fileName}/${s.file}`, text: T('noValidRows') });
   }
+  if (!accEntry) throw noAccelerometer(byName, fileName); // (for the type checker)
   const accUncal = baseName(accEntry.name) === 'accelerometeruncalibrated';
   const flip = meta.platform === 'ios' && !meta.standardised;
   const inG = flip && accUncal;
@@ -67,6 +79,11 @@ export function assembleSensorLogger(entries: ParsedEntry[], fileName: string): 
     ...meta.extra,
   };
   if (accUncal && baseName(gyroEntry.name) !== 'gyroscopeuncalibrated') extra.note_gyro = T('noteGyroCompensated').text;
+  if (summed) {
+    // English in meta (saved, exported); describeImport gives the CoreText back
+    extra.warning_acc_gravity_sum = T('warnAccGravitySum', { gravity: gravity!.name, dropped: summed.dropped }).text;
+    extra.acc_gravity_stream = gravity!.name;
+  }
   const accUnit: SourceUnit = inG ? 'g' : 'm/s^2';
   return assembleRecording({
     importFormat: 'sensor-logger-zip',
@@ -97,15 +114,81 @@ function vec(time: Float64Array, s: SensorLoggerStream) {
 }
 
 function info(s: SensorLoggerStream, time: Float64Array, e: ParsedEntry, unit: SourceUnit): StreamInfo {
-  const cols = ['x', 'y', 'z'].map((k) => e.header.find((h) => h.toLowerCase() === k) ?? k);
+  const cols = (['x', 'y', 'z'] as const).map((k) => e.header.find((h) => h.toLowerCase() === k || axisOf(h) === k) ?? k);
   return { file: e.name, columns: cols, unit, samples: s.relNs.length, timeToS: 1e-9, time, skippedRows: s.skippedRows, duplicateRows: s.duplicateRows };
 }
 
 function noAccelerometer(byName: Map<string, ParsedEntry>, fileName: string): DataError {
-  if (byName.get('accelerometer')?.kind === 'sensor-logger') {
-    return new DataError({ file: `${fileName}/Accelerometer.csv`, text: T('slGravityRemoved') });
+  const bad = notUnderstood(byName, [...ACC_PREFERENCE, 'accelerometer', 'gravity'], fileName);
+  if (bad) return bad;
+  const user = byName.get('accelerometer');
+  if (user?.kind === 'sensor-logger') {
+    return new DataError({ file: `${fileName}/${user.name}`, text: T('slGravityRemoved') });
   }
-  return new DataError({ file: fileName, text: T('slNoAccelerometer', { files: [...byName.keys()].join(', ') || T('none') }) });
+  const files = [...byName.values()].map((e) => e.name.replace(/^.*\//, ''));
+  return new DataError({ file: fileName, text: T('slNoAccelerometer', { files: files.join(', ') || T('none') }) });
+}
+
+/**
+ * A file of the wanted sensor is there but its header is not an axis file's (e.g. other column
+ * names): the problem names that file and the columns it has, instead of "no such file".
+ */
+function notUnderstood(byName: Map<string, ParsedEntry>, names: string[], fileName: string): DataError | undefined {
+  for (const n of names) {
+    const e = byName.get(n);
+    if (e && e.kind === 'ignored') {
+      const columns = e.header.slice(0, 12).map((c) => `"${printable(c, 40)}"`).join(', ') + (e.header.length > 12 ? ', …' : '');
+      return new DataError({ file: `${fileName}/${e.name}`, line: 1, text: T('slColumnsNotUnderstood', { columns }) });
+    }
+  }
+  return undefined;
+}
+
+/**
+ * Accelerometer.csv (gravity removed) + Gravity.csv → one gravity-inclusive stream on the
+ * accelerometer's timestamps: f = a_user + g(t), g linearly interpolated between the two
+ * Gravity.csv rows around each accelerometer time, no extrapolation (accelerometer rows outside
+ * Gravity.csv's span are dropped and counted). Both files are in m/s² with the platform's sign;
+ * the sign flip for iOS is applied later to the sum, as to any acceleration file.
+ */
+function sumGravity(userEntry: ParsedEntry, gravityEntry: ParsedEntry, fileName: string): { entry: ParsedEntry; dropped: number } {
+  const a = userEntry.sensorLogger!;
+  const g = gravityEntry.sensorLogger!;
+  if (a.relNs.length === 0) throw new DataError({ file: `${fileName}/${a.file}`, text: T('noValidRows') });
+  if (g.relNs.length === 0) throw new DataError({ file: `${fileName}/${g.file}`, text: T('noValidRows') });
+  const ta = a.relNs.toArray();
+  const tg = g.relNs.toArray();
+  const offsetNs = Number(g.firstNs - a.firstNs); // gravity times on the accelerometer's ns axis
+  for (let i = 0; i < tg.length; i++) tg[i] += offsetNs;
+  const ax = a.xyz.map((c) => c.toArray());
+  const gx = g.xyz.map((c) => c.toArray());
+  const out: SensorLoggerStream = {
+    file: `${a.file} + ${g.file}`,
+    firstNs: a.firstNs,
+    relNs: new GrowableFloat64(ta.length),
+    xyz: [new GrowableFloat64(ta.length), new GrowableFloat64(ta.length), new GrowableFloat64(ta.length)],
+    skippedRows: a.skippedRows,
+    duplicateRows: a.duplicateRows,
+  };
+  let dropped = 0;
+  let j = 0;
+  for (let i = 0; i < ta.length; i++) {
+    const t = ta[i];
+    if (t < tg[0] || t > tg[tg.length - 1]) {
+      dropped++;
+      continue;
+    }
+    while (j < tg.length - 2 && tg[j + 1] <= t) j++;
+    const j1 = tg.length > 1 ? j + 1 : j;
+    const dt = tg[j1] - tg[j];
+    const w = dt > 0 ? (t - tg[j]) / dt : 0;
+    out.relNs.push(t); // ns since Accelerometer.csv's first row, exact integers
+
+    for (let k = 0; k < 3; k++) out.xyz[k].push(ax[k][i] + (1 - w) * gx[k][j] + w * gx[k][j1]);
+  }
+  if (out.relNs.length === 0) throw new DataError({ file: fileName, text: T('slGravityNoOverlap') });
+  const entry: ParsedEntry = { ...userEntry, name: `${userEntry.name} + ${gravityEntry.name.replace(/^.*\//, '')}`, sensorLogger: out };
+  return { entry, dropped };
 }
 
 interface SensorLoggerMeta {

@@ -2,6 +2,8 @@ import { splitQuoted, sniffSeparator } from './delimited.ts';
 import type { ImportFormat } from './assemble.ts';
 import type { CoreText } from '../text.ts';
 import { IMPORT_TEXTS as T } from './texts.ts';
+import { printable } from '../printable.ts';
+import { strFromU8 } from 'fflate';
 
 export type { ImportFormat } from './assemble.ts';
 
@@ -24,7 +26,7 @@ export function detectFormat(fileName: string, headBytes: Uint8Array): SniffResu
     return { format: zipFlavour(fileName, h) };
   }
   if (h.length === 0) return { format: 'unknown', text: T('fileEmptyExpected', { expected: T('expectedFormats') }) };
-  const text = latin1(h.subarray(0, 4096)).replace(/^\uFEFF|^\xEF\xBB\xBF/, '');
+  const text = utf8(h.subarray(0, 4096)).replace(/^\uFEFF|^\xEF\xBB\xBF/, '');
   const lines = text.split(/\r?\n/);
   const first = lines.find((l) => l.trim() !== '' && !l.startsWith('#'));
   if (/^#\s*format:\s*inertial-lab-csv/m.test(text) || (first !== undefined && /^"?time_s"?\s*,/.test(first))) {
@@ -37,7 +39,7 @@ export function detectFormat(fileName: string, headBytes: Uint8Array): SniffResu
       return { format: 'unknown', text: T('sensorLoggerSingleCsv') };
     }
   }
-  const shown = (first ?? '').slice(0, 80).replace(/[^\x20-\x7e]/g, '?');
+  const shown = printable(first ?? '');
   const expected = T('expectedFormats');
   return { format: 'unknown', text: shown ? T('unrecognisedFirstLine', { line: shown, expected }) : T('unrecognised', { expected }) };
 }
@@ -53,6 +55,15 @@ function zipFlavour(fileName: string, h: Uint8Array): ImportFormat {
     }
   }
   return / \d{4}-\d{2}-\d{2} \d{2}-\d{2}-\d{2}\.zip$/i.test(fileName) ? 'phyphox-zip' : 'sensor-logger-zip';
+}
+
+/** UTF-8 (the exports' encoding) when it decodes, else Latin-1 (one character per byte). */
+function utf8(b: Uint8Array): string {
+  try {
+    return strFromU8(b);
+  } catch {
+    return latin1(b);
+  }
 }
 
 function latin1(b: Uint8Array): string {

@@ -3,7 +3,7 @@ import { defineCoreTexts } from '../text.ts';
 /** What the importers (phyphox, Sensor Logger, CSV, ZIP) say to the user (src/core/text.ts; Chinese in ui/i18n/messages/core-import.ts). */
 export const IMPORT_TEXTS = defineCoreTexts('import', {
   // what the importer accepts (appended to "unknown file" problems)
-  expectedFormats: 'expected an Inertial Lab CSV (header time_s,acc_x_mps2,…), a phyphox export (ZIP or CSV) or a Sensor Logger ZIP',
+  expectedFormats: 'expected an Inertial Lab CSV (header time_s,acc_x_mps2,…), a phyphox export (ZIP, CSV or unzipped folder) or a Sensor Logger export (ZIP or unzipped folder)',
   none: 'none',
   noCsvFiles: 'no CSV files',
   sensor_accelerometer: 'accelerometer',
@@ -12,7 +12,16 @@ export const IMPORT_TEXTS = defineCoreTexts('import', {
   fileEmptyExpected: 'the file is empty; {expected}',
   fileEmpty: 'the file is empty',
   fileMissing: 'cannot read the file (does it exist?)',
-  sensorLoggerSingleCsv: 'this is one CSV from a Sensor Logger export: import the whole ZIP (it needs Metadata.csv and both the accelerometer and gyroscope files)',
+  sensorLoggerSingleCsv: 'this is one CSV from a Sensor Logger export: import the whole ZIP or folder (it needs Metadata.csv and both the accelerometer and gyroscope files)',
+  notRegularFile: 'neither a file nor a folder (a pipe, device or socket): give an export file or folder',
+  // folders (an unzipped export, or several files chosen at once)
+  folderEmpty: 'the folder is empty; {expected}',
+  folderNoCsv: 'the folder holds no CSV files (found: {names}); {expected}',
+  folderNeither: 'a folder that is neither a phyphox nor a Sensor Logger export (CSV files: {names}); {expected}',
+  folderTooMany: 'the folder holds more than {max} files: give the export folder itself, not a folder above it',
+  folderExpected: 'the CSV files of an unzipped export: phyphox (e.g. Accelerometer.csv, Gyroscope.csv, meta/time.csv, meta/device.csv) or Sensor Logger (Metadata.csv with AccelerometerUncalibrated.csv, TotalAcceleration.csv or Accelerometer.csv + Gravity.csv, and GyroscopeUncalibrated.csv or Gyroscope.csv)',
+  // a file cut off at the end
+  warnTruncatedLastLine: 'the last line of {file} (line {line}) is incomplete, as when an export is cut off: it was dropped and the complete rows before it were kept',
   unrecognisedFirstLine: 'unrecognised file (first line "{line}"); {expected}',
   unrecognised: 'unrecognised file; {expected}',
   cannotRead: 'cannot read the file: {why}',
@@ -38,9 +47,12 @@ export const IMPORT_TEXTS = defineCoreTexts('import', {
   warnGyroBiasCorrected: "phyphox on iOS records CoreMotion's bias-corrected rotation rate: a gyro bias estimated from this recording is the residual after iOS's own correction, not the sensor's raw bias",
   // sensor-logger.ts
   slNoGyroscope: 'no gyroscope file (GyroscopeUncalibrated.csv or Gyroscope.csv) in this Sensor Logger export: turn on the Gyroscope sensor in Sensor Logger and record again',
+  slColumnsNotUnderstood: 'the columns of this file are not understood (found: {columns}); expected a time column (time, epoch nanoseconds) and x, y, z columns, as Sensor Logger writes them (time,seconds_elapsed,z,y,x)',
   noValidRows: 'the file has a header but no valid data rows',
-  slGravityRemoved: 'Sensor Logger\'s Accelerometer.csv has gravity removed, and calibration, leveling and bias analyses need gravity: turn on "Total Acceleration" (Android) or the uncalibrated Accelerometer (iOS) in Sensor Logger and record again',
-  slNoAccelerometer: 'no accelerometer with gravity in this Sensor Logger export (expected AccelerometerUncalibrated.csv or TotalAcceleration.csv with time, x, y, z columns); files: {files}',
+  slGravityRemoved: 'Sensor Logger\'s Accelerometer.csv has gravity removed and there is no Gravity.csv to add it back, and calibration, leveling and bias analyses need gravity: turn on Gravity (or "Total Acceleration" on Android, the uncalibrated Accelerometer on iOS) in Sensor Logger and record again',
+  slNoAccelerometer: 'no accelerometer with gravity in this Sensor Logger export (expected AccelerometerUncalibrated.csv, TotalAcceleration.csv, or Accelerometer.csv with Gravity.csv, with time, x, y, z columns); files: {files}',
+  warnAccGravitySum: 'Sensor Logger\'s Accelerometer.csv has gravity removed: the specific force used here is Accelerometer.csv + Gravity.csv ({gravity} linearly interpolated onto the accelerometer timestamps, no extrapolation; {dropped} accelerometer samples outside Gravity.csv dropped). Gravity.csv is the phone\'s own estimate (a filtered, OS-compensated signal), so biases and noise of this sum are not the raw sensor\'s',
+  slGravityNoOverlap: 'Accelerometer.csv (gravity removed) and Gravity.csv do not overlap in time, so the specific force cannot be made',
   slMetadataMissing: 'Metadata.csv is missing or empty: it tells the platform (iOS/Android) and hence the signs and units; export the whole recording from Sensor Logger again',
   slBadPlatform: 'platform "{platform}" is neither ios nor android',
   noteGyroCompensated: 'Gyroscope.csv is OS-compensated (no GyroscopeUncalibrated.csv in the export)',

@@ -167,6 +167,10 @@ export interface SensorLoggerOptions {
   /** Which accelerometer files to write (Accelerometer = gravity removed). */
   accFiles?: ('AccelerometerUncalibrated' | 'TotalAcceleration' | 'Accelerometer')[];
   gyroFiles?: ('GyroscopeUncalibrated' | 'Gyroscope')[];
+  /** Write Gravity.csv (the gravity part of TRUTH_ACC, platform sign, m/s²), its rows at gravityHz from gravityT0S. */
+  gravity?: boolean;
+  gravityHz?: number;
+  gravityT0S?: number;
   metadata?: boolean;
   /** Epoch ns of the first accelerometer row (beyond 2^53). */
   firstNs?: bigint;
@@ -216,6 +220,15 @@ export function sensorLoggerExport(o: SensorLoggerOptions = {}): SensorLoggerExp
       const w = gravityFree ? v - TRUTH_ACC[axis] : v;
       return (sign * w) / (inG ? G0 : 1);
     });
+  }
+  if (o.gravity) {
+    // Gravity.csv: the phone's gravity estimate = the still phone's specific force TRUTH_ACC
+    // (noise-free, it is a filtered estimate), in m/s² with the platform's sign, own timestamps.
+    const gHz = o.gravityHz ?? accHz;
+    const g = sampleSeries(0, gHz, dur + 0.5, () => TRUTH_ACC, 0, seed + 2);
+    const t0 = BigInt(Math.round((o.gravityT0S ?? 0) * 1e9));
+    const gNs = g.timeS.map((t) => first + t0 + BigInt(Math.round(t * 1e9)));
+    write('Gravity', gNs, g, (v) => (flip ? -v : v));
   }
   for (const name of o.gyroFiles ?? ['GyroscopeUncalibrated', 'Gyroscope']) {
     write(name, gyroNs, gyro, (v) => (name === 'Gyroscope' ? v - 0.001 : v)); // calibrated: bias removed

@@ -39,7 +39,7 @@ describe('importer problems and notes in Chinese', () => {
       expect(withoutNames(zh, [p.file ?? '', 'hello world', 'Inertial Lab CSV', 'Sensor Logger'])).not.toMatch(ENGLISH_RUN);
     }
     expect(inChinese(() => sayProblem(unknown))).toBe(
-      'notes.txt：无法识别的文件（第一行为 “hello world”）；应为 Inertial Lab CSV（表头 time_s,acc_x_mps2,…）、phyphox 导出文件（ZIP 或 CSV）或 Sensor Logger 的 ZIP',
+      'notes.txt：无法识别的文件（第一行为 “hello world”）；应为 Inertial Lab CSV（表头 time_s,acc_x_mps2,…）、phyphox 导出文件（ZIP、CSV 或解压后的文件夹）或 Sensor Logger 导出文件（ZIP 或解压后的文件夹）',
     );
   });
 
@@ -68,7 +68,7 @@ describe('importer problems and notes in Chinese', () => {
   it('detectFormat of one Sensor Logger CSV says to import the whole ZIP', () => {
     const r = detectFormat('Accelerometer.csv', strToU8('time,seconds_elapsed,z,y,x\n'));
     expect(r.format === 'unknown' && inChinese(() => sayText(r.text))).toBe(
-      '这是 Sensor Logger 导出中的单个 CSV：请导入整个 ZIP（需要 Metadata.csv 以及加速度计和陀螺仪两个文件）',
+      '这是 Sensor Logger 导出中的单个 CSV：请导入整个 ZIP 或文件夹（需要 Metadata.csv 以及加速度计和陀螺仪两个文件）',
     );
   });
 });

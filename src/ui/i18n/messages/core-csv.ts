@@ -13,4 +13,5 @@ export const tCoreCsv = defineMessages(CSV_TEXTS.en, {
   nanValue: 'NaN 不是有效的数值',
   notANumber: '“{cell}” 不是数字',
   notFinite: '“{cell}” 不是有限的数字',
+  truncatedLastLine: '{file} 的最后一行（第 {line} 行）不完整，就像导出被中途截断时那样：该行已被舍弃，之前的完整数据行都已保留',
 });
