@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { sessionCsvText } from '../../src/core/csv/session-csv-format.ts';
 import type { CalibrationProfile } from '../../src/core/calibration/profile.ts';
 import { synthImu } from '../core/ins/synthetic.ts';
+import { simulateScenario } from '../../src/core/sim/simulate.ts';
 
 const dir = join('.cache', 'test', 'cli-drift');
 mkdirSync(dir, { recursive: true });
@@ -109,5 +110,42 @@ describe('cli drift', () => {
     const r = cli('drift', join(dir, 'nope.csv'), '--json');
     expect(r.status).toBe(2);
     expect(r.stderr).toMatch(/nope\.csv: cannot read the file/);
+  });
+});
+
+describe('cli drift: a phone that moved', () => {
+  // still 10 s, handled at 100–280 °/s for 7.2 s, back face up, still 40 s
+  const handled = join(dir, 'handled.csv');
+  writeFileSync(handled, sessionCsvText(simulateScenario('handled', { preset: 'current-phone', seed: 9, stillAfterS: 40 }).recording));
+
+  it('refuses (exit 2) with where it moved, instead of km of "drift"', () => {
+    const r = cli('drift', handled, '--json');
+    expect(r.status).toBe(2);
+    expect(r.stdout).toBe('');
+    expect(r.stderr.trim()).toMatch(
+      /^inertial-lab drift: handled\.csv: the phone moved between 10\.\d s and 1[67]\.\d s \(up to 2\d\d °\/s\): the drift test needs the phone still \(its truth is zero motion\); pick a still span with --from\/--to \(the longest still span is 17\.\d s to 57\.\d s\)$/,
+    );
+  });
+
+  it('--from/--to on the still part: exit 0, t = 0 at --from, metres not kilometres', () => {
+    const r = cli('drift', handled, '--from', '18', '--to', '57', '--json');
+    expect(r.status).toBe(0);
+    const j = JSON.parse(r.stdout);
+    expect(j.start_time_s).toBeGreaterThanOrEqual(18);
+    expect(j.start_time_s).toBeLessThan(18.02);
+    expect(j.duration_s).toBeGreaterThan(38.5);
+    expect(j.moving).toEqual([]);
+    expect(j.from_s).toBe(18);
+    expect(j.stillness.moving).toHaveLength(1);
+    expect(j.table[0].t_s).toBe(30);
+    // the raw current phone's gyro bias (0.2 °/s): g·b·t³/6 ≈ 150 m at 30 s, plus the tilt the bias adds
+    expect(j.table[0].horizontal_m).toBeLessThan(1000);
+    expect(j.notes).toContain('The truth is zero motion: every metre and metre per second shown is drift.');
+  });
+
+  it('an empty span is a data problem naming it', () => {
+    const r = cli('drift', handled, '--from', '100', '--to', '200');
+    expect(r.status).toBe(2);
+    expect(r.stderr).toMatch(/handled\.csv, field from: the span from 100 s to 200 s holds 0 sample\(s\)/);
   });
 });

@@ -5,7 +5,12 @@ import { readProfileFile } from '../read-profile.ts';
 import { loadRecording } from '../load-recording.ts';
 import { DEFAULT_ALIGN_S, predictedDrift, runDrift, staticEquivalentBiases, type DriftOptions, type DriftResult, type DriftRow, type PredictedRow } from '../../core/ins/drift.ts';
 import { degToRad } from '../../core/units.ts';
+import { DataError } from '../../core/errors.ts';
+import { detectStillness, longestStillWithin } from '../../core/stillness/detect.ts';
+import { longestStillText, movedText } from '../../core/stillness/describe.ts';
+import { STILLNESS_TEXTS } from '../../core/stillness/texts.ts';
 import { DEFAULT_HEIGHT_M, DEFAULT_LATITUDE_DEG } from './calibrate.ts';
+import { spanFlags, stillnessJson, type StillnessJson } from './level.ts';
 
 type SeriesJson = Record<keyof DriftResult['series'], number[]>;
 
@@ -18,12 +23,16 @@ export interface DriftJson extends Omit<DriftResult, 'series'> {
   raw_table: DriftRow[] | null;
   /** With --calibration: what the profile (b and M at this attitude) predicts for the raw data. */
   predicted: PredictedRow[] | null;
+  from_s: number | null;
+  to_s: number | null;
+  stillness: StillnessJson;
 }
 
 const HELP =
   `defaults: latitude ${DEFAULT_LATITUDE_DEG}°, height ${DEFAULT_HEIGHT_M} m; without --attitude, roll and pitch from leveling ` +
   `over the first ${DEFAULT_ALIGN_S} s (--align-s) and heading 0° (--heading); output every 1 s (--every); table at 30, 60, 120 s; ` +
-  'free vertical channel unless --hold-height (use it for runs longer than ~10 min)';
+  'free vertical channel unless --hold-height (use it for runs longer than ~10 min); only --from/--to when given; ' +
+  'exit 2 naming where the phone moved when it was not still (the drift test assumes zero motion)';
 
 
 /** --attitude ROLL,PITCH,HEADING (degrees, app convention). */
@@ -68,20 +77,34 @@ const toArrays = (s: DriftResult['series']): SeriesJson =>
 export const driftCommand: CliCommand = {
   name: 'drift',
   usage:
-    'drift FILE [--calibration PROFILE.json] [--lat DEG --height M] [--attitude ROLL,PITCH,HEADING | --align-s S [--heading DEG]] ' +
+    'drift FILE [--from S] [--to S] [--calibration PROFILE.json] [--lat DEG --height M] [--attitude ROLL,PITCH,HEADING | --align-s S [--heading DEG]] ' +
     '[--every S] [--hold-height] [--json]',
   booleanFlags: ['hold-height'],
   summary: `free-inertial drift (strapdown INS, ENU) of a still recording, raw or compensated (${HELP})`,
   async run(args) {
-    rejectUnknownFlags(args, ['calibration', 'lat', 'height', 'attitude', 'align-s', 'heading', 'every', 'hold-height']);
+    rejectUnknownFlags(args, ['calibration', 'lat', 'height', 'attitude', 'align-s', 'heading', 'every', 'hold-height', 'from', 'to']);
     const file = args.positionals[0];
     if (!file) throw new UsageError('drift needs a FILE');
     if (args.positionals.length > 1) throw new UsageError(`drift takes one FILE, got ${args.positionals.length}`);
-    const options = driftOptions(args);
+    const span = spanFlags(args);
     const calPath = stringFlag(args, 'calibration');
     const profile = calPath ? await readProfileFile(calPath) : undefined;
     const rec = await loadRecording(file);
-    const result = runDrift(rec, { ...options, profile });
+    const stillness = detectStillness(rec);
+    const options: DriftOptions = { ...driftOptions(args), ...span, stillness };
+    let result: DriftResult;
+    try {
+      result = runDrift(rec, { ...options, profile });
+    } catch (e) {
+      if (e instanceof DataError && !e.file) throw new DataError({ message: e.message, text: e.text, file: basename(file), line: e.line, field: e.field });
+      throw e;
+    }
+    // The drift test's truth is zero motion: from a phone that moved there is no drift to report.
+    if (result.moving.length) {
+      const t = rec.timeS;
+      const longest = longestStillWithin(stillness, span.fromS ?? t[0], span.toS ?? t[t.length - 1]) ?? stillness.longestStill;
+      throw new DataError({ file: basename(file), text: STILLNESS_TEXTS('driftRefused', { moved: movedText(result.moving), longest: longestStillText(longest) }) });
+    }
     const raw = profile ? runDrift(rec, options) : null;
     const i = result.initial;
     const attitude = { rollDeg: i.roll_deg, pitchDeg: i.pitch_deg, headingDeg: i.heading_deg };
@@ -101,6 +124,9 @@ export const driftCommand: CliCommand = {
       calibration: calPath ? basename(calPath) : null,
       raw_table: raw ? raw.table : null,
       predicted,
+      from_s: span.fromS ?? null,
+      to_s: span.toS ?? null,
+      stillness: stillnessJson(stillness),
     };
     return out;
   },

@@ -1,9 +1,10 @@
 import { basename } from 'node:path';
-import { rejectUnknownFlags, stringFlag, UsageError } from '../args.ts';
+import { numberFlag, rejectUnknownFlags, stringFlag, UsageError, type ParsedArgs } from '../args.ts';
 import type { CliCommand } from '../command.ts';
 import { readProfileFile } from '../read-profile.ts';
 import { loadRecording } from '../load-recording.ts';
-import { levelSteps, type LevelStepAngles } from '../../core/leveling/level-steps.ts';
+import { levelMotionError, levelSteps, type LevelStepAngles } from '../../core/leveling/level-steps.ts';
+import { detectStillness, type StillnessReport } from '../../core/stillness/detect.ts';
 import { GRAVITY_HELP, resolveGravity } from './calibrate.ts';
 
 interface AnglesJson {
@@ -23,6 +24,34 @@ export interface LevelJson {
   gravity_source: string;
   compensated: boolean;
   calibration?: string;
+  from_s: number | null;
+  to_s: number | null;
+  stillness: StillnessJson;
+}
+
+/** The stillness check of the whole record (docs/stillness.md). */
+export interface StillnessJson {
+  moving: { start_s: number; end_s: number; peak_gyro_dps: number; peak_acc_dev_mps2: number }[];
+  still_fraction: number;
+  longest_still: { start_s: number; end_s: number } | null;
+  thresholds: StillnessReport['thresholds'];
+}
+
+export function stillnessJson(r: StillnessReport): StillnessJson {
+  return {
+    moving: r.moving.map((m) => ({ start_s: m.startS, end_s: m.endS, peak_gyro_dps: m.peakGyroDps, peak_acc_dev_mps2: m.peakAccDevMps2 })),
+    still_fraction: r.stillFraction,
+    longest_still: r.longestStill ? { start_s: r.longestStill.startS, end_s: r.longestStill.endS } : null,
+    thresholds: r.thresholds,
+  };
+}
+
+/** --from S --to S (recording seconds), as `allan` has them. */
+export function spanFlags(args: ParsedArgs): { fromS?: number; toS?: number } {
+  const fromS = numberFlag(args, 'from');
+  const toS = numberFlag(args, 'to');
+  if (fromS !== undefined && toS !== undefined && !(toS > fromS)) throw new UsageError(`--to (${toS}) must be after --from (${fromS})`);
+  return { fromS, toS };
 }
 
 const anglesJson = (a: LevelStepAngles): AnglesJson => ({
@@ -39,17 +68,23 @@ const anglesJson = (a: LevelStepAngles): AnglesJson => ({
 
 export const levelCommand: CliCommand = {
   name: 'level',
-  usage: 'level FILE [--calibration PROFILE.json] [--gravity G | --lat DEG --height M] [--json]',
-  summary: `roll and pitch of each labelled step (pos1, pos2, … or "all"), raw or compensated (${GRAVITY_HELP})`,
+  usage: 'level FILE [--from S] [--to S] [--calibration PROFILE.json] [--gravity G | --lat DEG --height M] [--json]',
+  summary:
+    `roll and pitch of each labelled step (pos1, pos2, … or "all"; clipped to --from/--to), raw or compensated (${GRAVITY_HELP}); ` +
+    'exit 2 naming where the phone moved when a step contains motion',
   async run(args) {
-    rejectUnknownFlags(args, ['calibration', 'gravity', 'lat', 'height']);
+    rejectUnknownFlags(args, ['calibration', 'gravity', 'lat', 'height', 'from', 'to']);
     const file = args.positionals[0];
     if (!file) throw new UsageError('level needs a FILE');
     const gravity = resolveGravity(args);
+    const span = spanFlags(args);
     const calPath = stringFlag(args, 'calibration');
     const profile = calPath ? await readProfileFile(calPath) : undefined;
     const rec = await loadRecording(file);
-    const results = levelSteps(rec, { gravityMps2: gravity.gravityMps2, profile, fileName: basename(file) });
+    const stillness = detectStillness(rec);
+    const results = levelSteps(rec, { gravityMps2: gravity.gravityMps2, profile, fileName: basename(file), ...span, stillness });
+    const moved = levelMotionError(results, stillness, basename(file));
+    if (moved) throw moved;
     const steps: LevelJson['steps'] = {};
     for (const r of results) {
       const main = r.compensated ?? r.raw;
@@ -67,6 +102,9 @@ export const levelCommand: CliCommand = {
       gravity_source: gravity.source,
       compensated: profile !== undefined,
       ...(calPath ? { calibration: basename(calPath) } : {}),
+      from_s: span.fromS ?? null,
+      to_s: span.toS ?? null,
+      stillness: stillnessJson(stillness),
     };
     return out;
   },

@@ -3,6 +3,9 @@ import type { DriftOptions } from './drift.ts';
 import type { InsRunInfo } from './mechanization.ts';
 import type { CoreText } from '../text.ts';
 import { INS_TEXTS as T } from './texts.ts';
+import type { MovingSpan } from '../stillness/detect.ts';
+import { movedText } from '../stillness/describe.ts';
+import { STILLNESS_TEXTS as ST } from '../stillness/texts.ts';
 
 /**
  * Typical sampling interval, s: the median of up to ~20 000 intervals taken evenly across the
@@ -30,12 +33,16 @@ interface NoteInputs {
   /** Table times that got no row (past the end of the integrated data). */
   missingTimesS: number[];
   stopped: { message: CoreText } | null;
+  /** Where the phone moved inside the integrated span. */
+  moving: readonly MovingSpan[];
 }
 
 /** Sentences for the student and the report: what was assumed, what was not computed, and why. */
 export function driftNotes(x: NoteInputs): CoreText[] {
   const { options, align, lastT, span, info } = x;
   const notes: CoreText[] = [];
+  // A phone that moved: said first and instead of "the truth is zero motion", which is then false.
+  if (x.moving.length) notes.push(ST('driftMoved', { moved: movedText(x.moving) }));
   if (align.source === 'entered') {
     notes.push(T('noteEntered'));
   } else {
@@ -44,7 +51,7 @@ export function driftNotes(x: NoteInputs): CoreText[] {
     if (options.headingDeg === undefined) notes.push(T('noteHeadingAssumed'));
   }
   notes.push(options.profile ? T('noteCompensated', { name: options.profile.name ?? T('theCalibrationProfile') }) : T('noteRaw'));
-  notes.push(T('noteTruthZero'));
+  if (!x.moving.length) notes.push(T('noteTruthZero'));
   if (x.stopped) notes.push(T('noteStoppedCovers', { stopped: x.stopped.message, last: lastT.toFixed(3), span: span.toFixed(3) }));
   if (info.irregularIntervals > 0) notes.push(T('noteIrregular', { n: info.irregularIntervals }));
   const missing = x.missingTimesS;

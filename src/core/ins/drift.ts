@@ -9,6 +9,8 @@ import { DEG_PER_RAD, RAD_PER_DEG } from '../units.ts';
 import { enteredAlignment, levelingAlignment, type Alignment, type AttitudeDeg } from './alignment.ts';
 import { runStrapdown, type InsOutputs, type InsRunInfo } from './mechanization.ts';
 import { driftNotes, typicalDtS } from './drift-notes.ts';
+import { indexRange, sliceRecording } from '../recording/recording.ts';
+import { detectStillness, movingWithin, type MovingSpan, type StillnessReport } from '../stillness/detect.ts';
 
 export { predictedDrift, staticEquivalentBiases, type PredictInputs, type PredictedRow } from './predicted-drift.ts';
 
@@ -35,6 +37,11 @@ export interface DriftOptions {
   maxGapFactor?: number;
   /** Hold height and vertical velocity (default false: free vertical channel, see notes). */
   holdHeight?: boolean;
+  /** Integrate only [fromS, toS] (recording seconds); t_s = 0 is the first sample in it. */
+  fromS?: number;
+  toS?: number;
+  /** The record's stillness report when the caller already has one (of the raw, whole record). */
+  stillness?: StillnessReport;
 }
 
 /** Plain Float64 columns (structured-clone safe, transferable); JSON contract names. */
@@ -94,6 +101,11 @@ export interface DriftResult {
   typical_dt_s: number;
   irregular_intervals: number;
   stopped: { reason: string; t_s: number; message: CoreText } | null;
+  /**
+   * Where the phone moved inside the integrated span (stillness/detect.ts, recording seconds).
+   * Not empty: the drift test's premise (zero motion) is false and the first note says so.
+   */
+  moving: MovingSpan[];
   notes: CoreText[];
 }
 
@@ -109,7 +121,10 @@ export function runDrift(
   onProgress?: (fraction: number) => void,
   isCancelled?: () => boolean,
 ): DriftResult {
+  const stillness = options.stillness ?? detectStillness(rec);
+  rec = selectSpan(rec, options.fromS, options.toS);
   const o = validate(rec, options);
+  const moving = movingWithin(stillness, rec.timeS[0], rec.timeS[rec.timeS.length - 1]);
   const data = options.profile ? compensateRecording(rec, options.profile) : rec;
   const align = initialAlignment(data, options);
   const latRad = options.latDeg * RAD_PER_DEG;
@@ -185,8 +200,17 @@ export function runDrift(
     typical_dt_s: dtS,
     irregular_intervals: info.irregularIntervals,
     stopped,
-    notes: driftNotes({ options, align, lastT, span, info, missingTimesS, stopped }),
+    moving,
+    notes: driftNotes({ options, align, lastT, span, info, missingTimesS, stopped, moving }),
   };
+}
+
+/** Samples of [fromS, toS] (either may be absent); the recording itself when neither is given. */
+function selectSpan(rec: Recording, fromS: number | undefined, toS: number | undefined): Recording {
+  if (fromS === undefined && toS === undefined) return rec;
+  const [start, end] = indexRange(rec.timeS, fromS ?? -Infinity, toS ?? Infinity);
+  if (end - start < 2) throw new DataError({ field: 'from', text: T('spanEmpty', { from: String(fromS ?? ''), to: String(toS ?? ''), n: Math.max(0, end - start) }) });
+  return start === 0 && end === rec.timeS.length ? rec : sliceRecording(rec, start, end);
 }
 
 function validate(rec: Recording, opt: DriftOptions) {

@@ -15,6 +15,7 @@ export const INS_TEXTS = defineCoreTexts('ins', {
   gapFactor: 'gap factor must be > 1, got {factor}',
   tooFewSamples: 'the recording has {n} sample(s); the INS needs at least 2',
   tooManyPoints: 'output spacing {everyS} s gives more than 10 million points',
+  spanEmpty: 'the span from {from} s to {to} s holds {n} sample(s); the INS needs at least 2',
   stoppedGap: 'stopped at {at} s: a gap of {dt} s in the data (an INS cannot be bridged across missing samples)',
   stoppedBadTime: 'stopped at {at} s: time does not increase (dt = {dt} s)',
   stoppedNonFinite: 'stopped at {at} s: a sample is not a number (NaN or infinite)',

@@ -6,6 +6,9 @@ import { lastStepByLabel, meanVec, recordingQuantization, sdOfMeanWithQuantizati
 import { DEG_PER_RAD } from '../units.ts';
 import { levelAttitude, levelUncertainty } from './level.ts';
 import { LEVELING_TEXTS as T } from './texts.ts';
+import { detectStillness, longestStillWithin, movingWithin, type MovingSpan, type StillnessReport } from '../stillness/detect.ts';
+import { longestStillText, movedText } from '../stillness/describe.ts';
+import { STILLNESS_TEXTS as ST } from '../stillness/texts.ts';
 
 /**
  * Roll and pitch of every labelled step of a leveling session (issue 7: `pos1`, `pos2`, …; a
@@ -34,20 +37,57 @@ export interface LevelStepResult {
   samples: number;
   raw: LevelStepAngles;
   compensated?: LevelStepAngles;
+  /** Where the phone moved inside the step (stillness/detect.ts); empty when it was still. */
+  moving: MovingSpan[];
 }
 
 export interface LevelOptions {
   gravityMps2: number;
   profile?: CalibrationProfile;
   fileName?: string;
+  /**
+   * Only [fromS, toS] (recording seconds): labelled steps are clipped to it (steps outside are
+   * dropped); without steps, the one step "all" is the span.
+   */
+  fromS?: number;
+  toS?: number;
+  /** The record's stillness report when the caller already has one (else it is computed). */
+  stillness?: StillnessReport;
+}
+
+/** The steps to level, clipped to options.fromS/toS. */
+export function levelingSteps(rec: Recording, options: Pick<LevelOptions, 'fromS' | 'toS' | 'fileName'>): Step[] {
+  const n = rec.timeS.length;
+  if (n === 0) throw new DataError({ file: options.fileName, text: T('noSamples') });
+  const from = options.fromS ?? -Infinity;
+  const to = options.toS ?? Infinity;
+  if (!rec.steps.length) return [{ label: 'all', startS: Math.max(from, rec.timeS[0]), endS: Math.min(to, rec.timeS[n - 1]) }];
+  const steps = [...lastStepByLabel(rec.steps).values()]
+    .map((s) => ({ ...s, startS: Math.max(s.startS, from), endS: Math.min(s.endS, to) }))
+    .filter((s) => s.endS > s.startS);
+  if (!steps.length) throw new DataError({ file: options.fileName, field: 'step', text: T('noStepInSpan', { from: String(from), to: String(to) }) });
+  return steps;
+}
+
+/**
+ * The DataError a caller that must not report angles of a moving phone (the CLI) throws: the
+ * first step that contains motion, where it moved and the longest still span to pick instead.
+ * Null when every step was still.
+ */
+export function levelMotionError(results: readonly LevelStepResult[], stillness: StillnessReport, fileName?: string): DataError | null {
+  const moved = results.find((r) => r.moving.length);
+  if (!moved) return null;
+  const longest = longestStillText(moved.label === 'all' ? stillness.longestStill : longestStillWithin(stillness, moved.startS, moved.endS) ?? stillness.longestStill);
+  const text =
+    moved.label === 'all'
+      ? ST('levelRefused', { moved: movedText(moved.moving), longest })
+      : ST('levelStepMoved', { step: moved.label, moved: movedText(moved.moving), longest });
+  return new DataError({ file: fileName, text });
 }
 
 export function levelSteps(rec: Recording, options: LevelOptions): LevelStepResult[] {
-  const n = rec.timeS.length;
-  if (n === 0) throw new DataError({ file: options.fileName, text: T('noSamples') });
-  const steps: Step[] = rec.steps.length
-    ? [...lastStepByLabel(rec.steps).values()]
-    : [{ label: 'all', startS: rec.timeS[0], endS: rec.timeS[n - 1] }];
+  const steps = levelingSteps(rec, options);
+  const stillness = options.stillness ?? detectStillness(rec);
   const comp = options.profile ? compensateRecording(rec, options.profile) : undefined;
   const quant = recordingQuantization(rec);
   return steps.map((step) => {
@@ -68,6 +108,7 @@ export function levelSteps(rec: Recording, options: LevelOptions): LevelStepResu
       samples: s.samples,
       raw: anglesOf(meanVec(s.acc), sd, undithered, options.gravityMps2),
       ...(compensated ? { compensated } : {}),
+      moving: movingWithin(stillness, step.startS, step.endS),
     };
   });
 }

@@ -4,4 +4,5 @@ import { defineCoreTexts } from '../text.ts';
 export const LEVELING_TEXTS = defineCoreTexts('leveling', {
   noSamples: 'the recording has no samples',
   stepNoSamples: 'step {step} has no samples',
+  noStepInSpan: 'no labelled step lies between {from} s and {to} s',
 });

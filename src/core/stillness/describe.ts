@@ -1,5 +1,5 @@
 import type { CoreText } from '../text.ts';
-import type { MovingSpan } from './detect.ts';
+import { MIN_STILL_S, type MovingSpan, type TimeSpan } from './detect.ts';
 import { STILLNESS_TEXTS as T } from './texts.ts';
 
 /** At most this many spans are named in one sentence; the rest are counted. */
@@ -26,4 +26,10 @@ export function movedText(spans: readonly MovingSpan[]): CoreText {
   for (let i = shown.length - 2; i >= 0; i--) list = T('spans', { first: shown[i], rest: list });
   const where = spans.length > SPANS_NAMED ? T('movedMore', { shown: list, more: spans.length - SPANS_NAMED }) : list;
   return T('movedMany', { n: spans.length, where });
+}
+
+/** "the longest still span is 17.6 s to 37.2 s" (rounded inwards), or that there is none. */
+export function longestStillText(span: TimeSpan | null): CoreText {
+  if (!span) return T('noStill', { min: MIN_STILL_S });
+  return T('longestStill', { start: (Math.ceil(span.startS * 10) / 10).toFixed(1), end: (Math.floor(span.endS * 10) / 10).toFixed(1) });
 }

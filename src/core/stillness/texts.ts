@@ -9,14 +9,14 @@ export const STILLNESS_TEXTS = defineCoreTexts('stillness', {
   movedMany: 'the phone moved {n} times: {where}',
   movedMore: '{shown} and {more} more time(s)',
   // what each experiment does about it
-  levelRefused: '{moved}: leveling needs the phone still; pick a still span with --from/--to',
-  levelStepMoved: 'step {step}: {moved}; its angles average over the motion: redo the position or pick a still span',
+  levelRefused: '{moved}: leveling needs the phone still; pick a still span with --from/--to ({longest})',
+  levelStepMoved: 'step {step}: {moved}; its angles would average over the motion: redo the position or pick a still span with --from/--to ({longest})',
   levelStepMovedShort: 'step {step}: {moved}; its angles average over the motion',
-  driftRefused: '{moved}: the drift test needs the phone still (its truth is zero motion); pick a still span with --from/--to',
+  driftRefused: '{moved}: the drift test needs the phone still (its truth is zero motion); pick a still span with --from/--to ({longest})',
   driftMoved:
     '{moved}. The drift test assumes zero motion: the positions, speeds and angles shown include that motion and are not sensor drift; pick a still span.',
   allanMoved: '{moved}: the Allan variance test needs a static record; the curve over those spans shows the motion, not the sensor noise. Pick a still span.',
   poseMoved: 'pose {pose}: {moved}; its mean includes that motion: redo the pose',
-  longestStill: 'longest still span: {start} s to {end} s ({duration} s)',
-  noStill: 'no still span of at least {min} s in the recording',
+  longestStill: 'the longest still span is {start} s to {end} s',
+  noStill: 'no still span of at least {min} s was found',
 });

@@ -7,6 +7,7 @@ import { INS_TEXTS } from '../../../core/ins/texts.ts';
 import { SIM_TEXTS } from '../../../core/sim/texts.ts';
 import { COURSE_TEXTS } from '../../../core/course/texts.ts';
 import { WORKER_TEXTS } from '../../../worker/texts.ts';
+import { STILLNESS_TEXTS } from '../../../core/stillness/texts.ts';
 import type { Catalogue } from '../i18n.ts';
 import { tCoreAllan } from './core-allan.ts';
 import { tCoreImport } from './core-import.ts';
@@ -17,6 +18,7 @@ import { tCoreIns } from './core-ins.ts';
 import { tCoreSim } from './core-sim.ts';
 import { tCoreCourse } from './core-course.ts';
 import { tCoreWorker } from './core-worker.ts';
+import { tCoreStillness } from './core-stillness.ts';
 
 /** Every core area's catalogue with its translations (one line per area). */
 export const CORE_TRANSLATIONS: readonly [{ readonly area: string }, { readonly catalogue: Catalogue<string> }][] = [
@@ -29,4 +31,5 @@ export const CORE_TRANSLATIONS: readonly [{ readonly area: string }, { readonly 
   [SIM_TEXTS, tCoreSim],
   [COURSE_TEXTS, tCoreCourse],
   [WORKER_TEXTS, tCoreWorker],
+  [STILLNESS_TEXTS, tCoreStillness],
 ];

@@ -16,6 +16,7 @@ export const tCoreIns = defineMessages(INS_TEXTS.en, {
   gapFactor: '间断判定倍数必须 > 1，实际为 {factor}',
   tooFewSamples: '记录只有 {n} 个样本；惯导至少需要 2 个',
   tooManyPoints: '输出间隔 {everyS} s 会产生超过 1000 万个点',
+  spanEmpty: '从 {from} s 到 {to} s 的区间只有 {n} 个样本；惯导至少需要 2 个',
   stoppedGap: '在 {at} s 处停止：数据中有 {dt} s 的间断（惯导无法跨越缺失的样本继续积分）',
   stoppedBadTime: '在 {at} s 处停止：时间没有递增（dt = {dt} s）',
   stoppedNonFinite: '在 {at} s 处停止：有一个样本不是数值（NaN 或无穷大）',
