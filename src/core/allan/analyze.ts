@@ -12,6 +12,7 @@ import type { RateUnit } from './noise-terms.ts';
 import { recordLengthForFloor, type FloorRecordLength } from './record-length.ts';
 import { chooseSpan, uniformSeries } from './span.ts';
 import { tauGrid, type AllanEstimator, type TauSpec } from './tau-grid.ts';
+import { allanMotionNotes } from '../stillness/checks.ts';
 
 export const AXIS_NAMES = ['acc_x', 'acc_y', 'acc_z', 'gyro_x', 'gyro_y', 'gyro_z'] as const;
 export type AxisName = (typeof AXIS_NAMES)[number];
@@ -117,6 +118,7 @@ export function analyzeAllan(
   if (grid.m.length === 0) throw new DataError({ text: T('noTauFits', { n }), field: 'taus' });
   const notes = [span.reason, series.note, ...grid.notes];
   if (options.calibration) notes.push(T('compensatedWith', { name: options.calibration.name ?? T('unnamedProfile') }));
+  notes.push(...allanMotionNotes(rec, part.timeS[0], part.timeS[part.timeS.length - 1])); // issue 14: stillness
   const scratch = new Float64Array(n + 1);
   const axes = {} as Record<AxisName, AllanAxis>;
   const wanted = options.axes ?? AXIS_NAMES;

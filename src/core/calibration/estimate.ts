@@ -10,6 +10,7 @@ import { accelLeastSquares, sixPoseTrueForces } from './accel-six-position.ts';
 import { gyroBiasFromStaticPoses, gyroMatrixFromTurns, integrateRateDeg, type TurnPair } from './gyro-calibration.ts';
 import { lastStepByLabel, meanVec, recordingQuantization, sdOfMeanWithQuantization, segmentStats, type SegmentStats } from './segment-stats.ts';
 import { CALIBRATION_LABELS, STATIC_LABELS, TURN_LABELS, stepDef } from './wizard/steps.ts';
+import { poseMotionWarnings } from '../stillness/checks.ts';
 import { poseQuality, turnQuality, collectWarnings, type PoseQuality, type TurnQuality } from './calibration-quality.ts';
 
 /**
@@ -90,6 +91,7 @@ export function calibrateFromRecording(rec: Recording, options: CalibrateOptions
   const poseQ = poses.map((p, k) => poseQuality(p, acc, k, g, options.poseToleranceDeg ?? 5));
   const turnQ = TURN_LABELS.map((l) => turnQuality(stats.get(l)!, pairs, gyro.matrix, options.turnToleranceDeg ?? 15));
   const warnings = collectWarnings(rec, [...stats.values()], poseQ, turnQ, latitudeRad !== undefined);
+  warnings.push(...poseMotionWarnings(rec, STATIC_LABELS.map((l) => steps.get(l)!)));
   const sq = acc.residualsMps2.flat().reduce((s, r) => s + r * r, 0);
 
   return {
