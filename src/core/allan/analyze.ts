@@ -72,7 +72,10 @@ export interface AllanResult {
     duration_s: number;
     samples: number;
     reason: CoreText;
-    timing: 'as-is' | 'resampled';
+    timing: 'as-is' | 'on-grid' | 'resampled';
+    /** Late or dropped frames bridged and doubled frames in the span (docs/timing.md). */
+    missed_frames: number;
+    doubled_frames: number;
     jitter_ms: number;
     gaps_in_record: number;
   };
@@ -91,7 +94,8 @@ export class AllanCancelled extends Error {
 
 /**
  * The Allan variance test of a recording: a gap-free span (the longest, or the longest inside
- * options.fromS/toS), put on a uniform grid (as-is or linearly resampled when jitter is small),
+ * options.fromS/toS), put on its clock's uniform grid (span.ts: as-is, or each sample in its slot
+ * with late frames bridged),
  * optionally compensated with a calibration profile, then for each of the six axes the Allan
  * deviation, its confidence limits, reliability flags and the IEEE 952 noise coefficients.
  * Plain structured-clone-safe result; throws DataError for unusable input.
@@ -144,6 +148,8 @@ export function analyzeAllan(
       reason: span.reason,
       timing: series.timing,
       jitter_ms: series.jitterS * 1000,
+      missed_frames: series.missedFrames,
+      doubled_frames: series.doubledFrames,
       gaps_in_record: span.gaps.length,
     },
     calibration: options.calibration ? (options.calibration.name ?? 'calibration profile') : null,

@@ -2,7 +2,7 @@ import type { CoreText } from '../text.ts';
 import { ALLAN_TEXTS as T } from './texts.ts';
 import { DataError } from '../errors.ts';
 import { indexRange, type Column, type Gap, type Recording } from '../recording/recording.ts';
-import { detectTimestampGaps, mergeGaps } from '../recording/timing.ts';
+import { analyzeTiming, detectTimestampGaps, mergeGaps } from '../recording/timing.ts';
 
 /** The gap-free stretch of a recording an Allan analysis uses, and why. */
 export interface SpanChoice {
@@ -15,8 +15,9 @@ export interface SpanChoice {
 }
 
 /**
- * Gap-free spans of `rec` (gaps from events merged with dt > 2× median, PLATFORM_NOTES), within
- * [fromS, toS] when given; picks the longest. Gaps are never bridged.
+ * Gap-free spans of `rec` (gaps from events merged with the timing model's gaps: intervals over
+ * max(0.25 s, 3 periods), docs/timing.md; late frames are not gaps), within [fromS, toS] when
+ * given; picks the longest. Gaps are never bridged.
  */
 export function chooseSpan(rec: Recording, fromS?: number, toS?: number): SpanChoice {
   const t = rec.timeS;
@@ -53,41 +54,98 @@ export interface UniformSeries {
   tau0S: number;
   /** The six channels on a uniform grid (views of the input when used as-is). */
   columns: Column[];
-  timing: 'as-is' | 'resampled';
+  /**
+   * as-is: one sample per clock slot, nothing missing; on-grid: samples put in their clock
+   * slots, short holes bridged; resampled: no fixed-rate clock, linearly interpolated.
+   */
+  timing: 'as-is' | 'on-grid' | 'resampled';
   jitterS: number;
+  /** Late or dropped frames bridged, doubled frames, and their share of the slots. */
+  missedFrames: number;
+  doubledFrames: number;
+  bridgedFraction: number;
   note: CoreText;
 }
 
 /**
- * Puts a gap-free span on a uniform time grid: used as-is when the timestamp jitter is below
- * `asIsFraction` of dt (then it changes σ by a negligible amount), linearly interpolated onto
- * t0 + k·dt when below `maxFraction`, refused above (interpolating large jitter is a low-pass
- * filter that would bend the short-τ end of the Allan curve).
+ * Stamps are on no fixed-rate clock when they scatter by more than this fraction of the period
+ * about their slots (nearest-slot residuals of random times are uniform in ±½: SD 0.29), or when
+ * more than this share of the slots is missed or doubled.
  */
-export function uniformSeries(
-  timeS: Float64Array,
-  columns: Column[],
-  asIsFraction = 0.01,
-  maxFraction = 0.1,
-): UniformSeries {
-  // The span is gap-free (every dt ≤ 2 × median), so mean and SD of dt need no sort.
-  const count = timeS.length - 1;
-  if (count < 1) throw new DataError({ text: T('spanTooFewSamples'), field: 'time_s' });
-  const dtS = (timeS[count] - timeS[0]) / count;
-  let ss = 0;
-  for (let i = 1; i <= count; i++) ss += (timeS[i] - timeS[i - 1] - dtS) ** 2;
-  const jitterS = Math.sqrt(ss / count);
-  const ratio = jitterS / dtS;
-  const pct = (100 * ratio).toFixed(2);
-  if (ratio <= asIsFraction) {
-    return { tau0S: dtS, columns, timing: 'as-is', jitterS, note: T('timingAsIs', { pct }) };
+export const IRREGULAR_SCATTER = 0.25;
+
+/**
+ * Puts a gap-free span on a uniform time grid by the timing model (recording/frame-clock.ts,
+ * docs/timing.md): each sample goes into its clock slot (dispatch jitter is a property of the
+ * stamps, not of the values, so the values are not interpolated); a slot left empty by a late or
+ * dropped frame is filled by linear interpolation between its neighbours; of two samples in one
+ * slot the later is kept. For white noise this changes σ_A by ≈ 0.75·p at τ ≥ 2τ0 (p = the share
+ * of bridged, doubled and late slots; derivation in docs/timing.md; measured ≤ p at 2 %). Samples
+ * whose stamps scatter by more than IRREGULAR_SCATTER periods about any clock are linearly
+ * interpolated onto a uniform grid instead (a low-pass at the shortest τ, said in the note).
+ */
+export function uniformSeries(timeS: Float64Array, columns: Column[]): UniformSeries {
+  const count = timeS.length;
+  if (count < 2) throw new DataError({ text: T('spanTooFewSamples'), field: 'time_s' });
+  const slots = new Float64Array(count);
+  const timing = analyzeTiming(timeS, 0, count, slots);
+  const T0 = timing.periodS;
+  const c = timing.counts;
+  const pct = ((100 * timing.jitterS) / T0).toFixed(2);
+  const rate = (1 / T0).toFixed(3);
+  const base = { tau0S: T0, jitterS: timing.jitterS, missedFrames: c.missedFrames, doubledFrames: c.doubledFrames };
+  const slotsSpanned = slots[count - 1] + 1;
+  if (timing.jitterS > IRREGULAR_SCATTER * T0 || c.missedFrames + c.doubledFrames > IRREGULAR_SCATTER * slotsSpanned) {
+    return { ...base, columns: resampleLinear(timeS, columns, T0), timing: 'resampled', bridgedFraction: 0, note: T('timingResampled', { pct, rate }) };
   }
-  if (ratio > maxFraction) {
-    throw new DataError({
-      text: T('timingTooJittery', { pct, max: 100 * maxFraction }),
-      field: 'time_s',
-    });
+  if (c.missedFrames === 0 && c.doubledFrames === 0 && c.lateSamples === 0) {
+    return { ...base, columns, timing: 'as-is', bridgedFraction: 0, note: T('timingAsIs', { pct, rate }) };
   }
+  const n = slotsSpanned;
+  // a late sample carries the value of its dispatch time, a held one: it counts as bridged too
+  const bridgedFraction = (c.missedFrames + c.doubledFrames + c.lateSamples) / n;
+  const consecutive = n === count; // nothing missed or doubled: the columns are already the grid
+  const out = consecutive ? columns : columns.map((col) => fillSlots(col, slots, n));
+  const note = T('timingOnGrid', {
+    pct,
+    rate,
+    missed: c.missedFrames,
+    fraction: (100 * (c.missedFrames / n)).toFixed(2),
+    holes: c.bridgedHoles,
+    longest: ((c.longestHoleFrames + 1) * T0).toFixed(3),
+    doubled: c.doubledFrames,
+    late: c.lateSamples,
+    bound: Math.max(0.1, 100 * bridgedFraction).toPrecision(2),
+  });
+  return { ...base, columns: out, timing: 'on-grid', bridgedFraction, note };
+}
+
+/**
+ * One column onto its slots: values in their slots, empty slots linearly interpolated between
+ * their neighbours. (A fill shrunk towards the local mean, f = μ + (√6 − 2)(ȳ − μ), keeps the
+ * white-noise variance of the cluster means at large τ but was measured no better over all τ on
+ * the simulated browser, 2 % late: docs/timing.md. Plain interpolation is the standard.)
+ */
+function fillSlots(col: Column, slots: Float64Array, n: number): Float64Array {
+  const out = new Float64Array(n);
+  let prevSlot = -1;
+  let prev = 0;
+  for (let i = 0; i < slots.length; i++) {
+    const s = slots[i];
+    const v = col[i];
+    const hole = s - prevSlot;
+    if (prevSlot >= 0 && hole > 1) {
+      for (let k = 1; k < hole; k++) out[prevSlot + k] = prev + ((v - prev) * k) / hole;
+    }
+    out[s] = v; // a doubled slot keeps the later sample
+    prevSlot = s;
+    prev = v;
+  }
+  return out;
+}
+
+/** Linear interpolation onto t0 + k·dt (only for stamps that follow no fixed-rate clock). */
+function resampleLinear(timeS: Float64Array, columns: Column[], dtS: number): Float64Array[] {
   const n = Math.floor((timeS[timeS.length - 1] - timeS[0]) / dtS + 1e-9) + 1;
   const out = columns.map(() => new Float64Array(n));
   let j = 0;
@@ -97,11 +155,5 @@ export function uniformSeries(
     const f = Math.min(1, Math.max(0, (tk - timeS[j]) / (timeS[j + 1] - timeS[j])));
     for (let c = 0; c < columns.length; c++) out[c][k] = columns[c][j] + f * (columns[c][j + 1] - columns[c][j]);
   }
-  return {
-    tau0S: dtS,
-    columns: out,
-    timing: 'resampled',
-    jitterS,
-    note: T('timingResampled', { pct, rate: (1 / dtS).toFixed(3) }),
-  };
+  return out;
 }

@@ -2,7 +2,7 @@ import { DataError } from '../errors.ts';
 import type { CoreText } from '../text.ts';
 import { CALIBRATION_TEXTS as T } from './texts.ts';
 import type { Recording, Step } from '../recording/recording.ts';
-import { timingStats } from '../recording/timing.ts';
+import { analyzeTiming } from '../recording/timing.ts';
 import { WGS84 } from '../geo/wgs84.ts';
 import { DEG_PER_RAD, MGAL_PER_MPS2, SECONDS_PER_HOUR } from '../units.ts';
 import { errorTermsPpm, type CalibrationProfile, type Mat3, type Vec3 } from './profile.ts';
@@ -84,7 +84,7 @@ export function calibrateFromRecording(rec: Recording, options: CalibrateOptions
   const gyro = gyroMatrixFromTurns(pairs, {
     earthUpRateDps,
     rateNoiseSdDps,
-    sampleIntervalS: timingStats(rec.timeS).medianDtS,
+    sampleIntervalS: analyzeTiming(rec.timeS).periodS,
     biasSdDps: bias.biasSdDps,
   });
 

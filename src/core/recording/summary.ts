@@ -1,6 +1,6 @@
-import { CHANNEL_NAMES, channelColumns, durationS, type Gap, type Recording } from './recording.ts';
+import { CHANNEL_NAMES, channelColumns, durationS, indexRange, type Gap, type Recording } from './recording.ts';
 import { detectQuantization, type QuantizationResult } from './quantization.ts';
-import { detectTimestampGaps, mergeGaps, timingStats } from './timing.ts';
+import { analyzeTiming, detectTimestampGaps, mergeGaps, type TimingStats } from './timing.ts';
 
 /** What `cli info` prints and the session screen shows (snake_case: it is the JSON contract). */
 export interface RecordingSummary {
@@ -8,17 +8,45 @@ export interface RecordingSummary {
   samples: number;
   duration_s: number;
   sample_rate_hz: number;
+  /** SD of the timestamps about their clock's slots (docs/timing.md), ms. */
   jitter_ms: number;
+  /** Late and dropped frames (bridged for the analyses), doubled frames: not gaps. */
+  late_frames: LateFrames;
   gaps: { start_s: number; end_s: number; duration_s: number; reason: string }[];
   quantization: Record<string, { step: number | null; on_grid_fraction: number; distinct_values: number }>;
   mean: Record<string, number>;
   steps: { label: string; start_s: number; end_s: number; samples: number }[];
 }
 
+export interface LateFrames {
+  /** Clock slots that received no sample, inside holes short enough to bridge. */
+  missed: number;
+  /** missed × period, s, and its share of the duration. */
+  missed_s: number;
+  fraction_of_time: number;
+  holes: number;
+  longest_hole_s: number;
+  /** Two samples in one slot (the later is the newer value). */
+  doubled: number;
+}
+
+export function lateFramesOf(timing: TimingStats, durationS: number): LateFrames {
+  const c = timing.counts;
+  const missedS = c.missedFrames * timing.periodS;
+  return {
+    missed: c.missedFrames,
+    missed_s: missedS || 0,
+    fraction_of_time: durationS > 0 ? missedS / durationS : 0,
+    holes: c.bridgedHoles,
+    longest_hole_s: c.longestHoleFrames ? (c.longestHoleFrames + 1) * timing.periodS : 0,
+    doubled: c.doubledFrames,
+  };
+}
+
 export function summarizeRecording(rec: Recording): RecordingSummary {
   const cols = channelColumns(rec);
-  const timing = timingStats(rec.timeS);
-  const gaps: Gap[] = mergeGaps(rec.gaps, detectTimestampGaps(rec.timeS));
+  const timing = analyzeTiming(rec.timeS);
+  const gaps: Gap[] = mergeGaps(rec.gaps, detectTimestampGaps(rec.timeS, timing.periodS));
   const quantization: RecordingSummary['quantization'] = {};
   const mean: Record<string, number> = {};
   CHANNEL_NAMES.forEach((name, c) => {
@@ -32,6 +60,7 @@ export function summarizeRecording(rec: Recording): RecordingSummary {
     duration_s: durationS(rec),
     sample_rate_hz: timing.sampleRateHz,
     jitter_ms: timing.jitterS * 1000,
+    late_frames: lateFramesOf(timing, durationS(rec)),
     gaps: gaps.map((g) => ({ start_s: g.startS, end_s: g.endS, duration_s: g.endS - g.startS, reason: g.reason })),
     quantization,
     mean,
@@ -52,7 +81,6 @@ export function meanOf(values: ArrayLike<number>, start: number, end: number): n
 }
 
 function countInRange(t: Float64Array, a: number, b: number): number {
-  let k = 0;
-  for (let i = 0; i < t.length; i++) if (t[i] >= a && t[i] <= b) k++;
-  return k;
+  const [i, j] = indexRange(t, a, b);
+  return j - i;
 }

@@ -1,61 +1,128 @@
 import type { Gap } from './recording.ts';
+import { FrameClock, gapThresholdS, type FrameCounts } from './frame-clock.ts';
 import { median } from './select.ts';
 
 export { median } from './select.ts';
 
-/** Sampling statistics derived from timestamps (never from the browser's `interval`). */
+/**
+ * Sampling statistics from the timestamps (never from the browser's `interval`), by the timing
+ * model of frame-clock.ts (docs/timing.md): the clock's period, how the samples sit on it, and
+ * what went missing. Every layer (`info`, the Allan span, the record screen) uses this one model.
+ */
 export interface TimingStats {
-  /** 1 / median(dt), Hz. */
+  /** 1 / periodS, Hz. */
   sampleRateHz: number;
-  medianDtS: number;
-  /** Standard deviation of dt over the gap-free intervals, s. */
+  /** The clock's period, s: total time over total slots outside gaps. */
+  periodS: number;
+  /** Standard deviation of the timestamps about their slots, s (dispatch jitter). */
   jitterS: number;
+  /** Intervals longer than this are gaps, s. */
+  gapThresholdS: number;
+  counts: FrameCounts;
+  /** Samples counted (the length of the range). */
+  samples: number;
 }
 
-export function timingStats(timeS: Float64Array): TimingStats {
-  const n = timeS.length;
-  if (n < 2) return { sampleRateHz: NaN, medianDtS: NaN, jitterS: NaN };
-  const dt = new Float64Array(n - 1);
-  for (let i = 1; i < n; i++) dt[i - 1] = timeS[i] - timeS[i - 1];
-  const med = median(dt);
-  let sum = 0;
-  let sum2 = 0;
-  let k = 0;
-  for (let i = 0; i < dt.length; i++) {
-    if (dt[i] > 2 * med) continue;
-    sum += dt[i];
-    sum2 += dt[i] * dt[i];
-    k++;
-  }
-  const mean = sum / k;
-  const jitterS = Math.sqrt(Math.max(0, sum2 / k - mean * mean));
-  return { sampleRateHz: 1 / med, medianDtS: med, jitterS };
-}
+/** Up to this many intervals give the first period estimate (their median). */
+const MEDIAN_SCAN = 200_000;
 
 /**
- * Gaps from the timestamps: an interval longer than `factor` × the median dt
- * (PLATFORM_NOTES: mark dt > ~2× median). Returns the missing spans.
+ * The timing model of `timeS[start, end)`: the period is first the median interval, then refined
+ * to (time spanned) / (slots spanned) outside gaps, and the slots are assigned with it. With
+ * `slots`, the slot of each sample (relative to the first) is written there.
  */
-export function detectTimestampGaps(timeS: Float64Array, factor = 2): Gap[] {
-  const { medianDtS } = timingStats(timeS);
-  const gaps: Gap[] = [];
-  if (!(medianDtS > 0)) return gaps;
-  for (let i = 1; i < timeS.length; i++) {
-    if (timeS[i] - timeS[i - 1] > factor * medianDtS) {
-      gaps.push({ startS: timeS[i - 1], endS: timeS[i], reason: 'timestamp' });
+export function analyzeTiming(timeS: Float64Array, start = 0, end = timeS.length, slots?: Float64Array): TimingStats {
+  const n = end - start;
+  if (n < 2) {
+    return { sampleRateHz: NaN, periodS: NaN, jitterS: NaN, gapThresholdS: NaN, counts: new FrameClock(1).counts, samples: n };
+  }
+  const m = Math.min(n - 1, MEDIAN_SCAN);
+  const dt = new Float64Array(m);
+  for (let i = 0; i < m; i++) dt[i] = timeS[start + i + 1] - timeS[start + i];
+  // The mean of the intervals near the median: the median alone can sit on one mode of a
+  // bimodal jitter (9.5/10.5 ms alternating), the plain mean counts late frames and gaps.
+  const med = median(dt);
+  let sum = 0;
+  let k = 0;
+  for (let i = 0; i < m; i++) {
+    if (dt[i] > 0.5 * med && dt[i] < 1.5 * med) {
+      sum += dt[i];
+      k++;
     }
+  }
+  let periodS = k ? sum / k : med;
+  if (!(periodS > 0)) periodS = (timeS[end - 1] - timeS[start]) / (n - 1);
+  // One pass with that period, then the period from the slots it found (time spanned over
+  // slots spanned outside gaps: the slot count pins it down to the jitter over the record).
+  const first = runClock(timeS, start, end, periodS);
+  if (first.spannedSlots > 0) periodS = first.spannedS / first.spannedSlots;
+  const clock = runClock(timeS, start, end, periodS, slots).clock;
+  const c = clock.counts;
+  return {
+    sampleRateHz: 1 / periodS,
+    periodS,
+    jitterS: c.residualCount ? Math.sqrt(c.residualSumSq / c.residualCount) : 0,
+    gapThresholdS: clock.gapThresholdS,
+    counts: c,
+    samples: n,
+  };
+}
+
+function runClock(timeS: Float64Array, start: number, end: number, periodS: number, slots?: Float64Array) {
+  const clock = new FrameClock(periodS);
+  let spannedS = 0;
+  let spannedSlots = 0;
+  let prevSlot = 0;
+  for (let i = start; i < end; i++) {
+    const s = clock.push(timeS[i]);
+    if (slots) {
+      slots[i - start] = s;
+      for (const run of clock.shifts) for (let j = 1; j <= run; j++) slots[i - start - j] -= 1;
+    }
+    if (i > start && !clock.lastWasGap) {
+      spannedS += timeS[i] - timeS[i - 1];
+      spannedSlots += s - prevSlot; // telescopes to last − first slot, shifts included
+    }
+    prevSlot = s;
+  }
+  clock.closeHole();
+  return { clock, spannedS, spannedSlots };
+}
+
+/** The gap rule of the timing model, for callers that only have a period. */
+export { gapThresholdS };
+
+/**
+ * Gaps from the timestamps: intervals longer than the bridge limit, max(0.25 s, 3 periods)
+ * (frame-clock.ts). Late and dropped frames are not gaps: they are counted by `analyzeTiming`.
+ */
+export function detectTimestampGaps(timeS: Float64Array, periodS = analyzeTiming(timeS).periodS): Gap[] {
+  const gaps: Gap[] = [];
+  if (!(periodS > 0)) return gaps;
+  const limit = gapThresholdS(periodS);
+  for (let i = 1; i < timeS.length; i++) {
+    if (timeS[i] - timeS[i - 1] > limit) gaps.push({ startS: timeS[i - 1], endS: timeS[i], reason: 'timestamp' });
   }
   return gaps;
 }
 
 /**
  * Gaps known from events (hidden page, pauses) merged with those seen in the timestamps; an
- * event gap that covers a timestamp gap keeps its reason.
+ * event gap that covers a timestamp gap keeps its reason. Both lists sorted: linear.
  */
 export function mergeGaps(known: Gap[], detected: Gap[]): Gap[] {
-  const out = [...known];
+  const sorted = [...known].sort((a, b) => a.startS - b.startS);
+  const out = [...sorted];
+  let k = 0;
   for (const d of detected) {
-    const covered = known.some((k) => k.startS <= d.endS && k.endS >= d.startS);
+    while (k < sorted.length && sorted[k].endS < d.startS) k++;
+    let covered = false;
+    for (let j = k; j < sorted.length && sorted[j].startS <= d.endS; j++) {
+      if (sorted[j].endS >= d.startS) {
+        covered = true;
+        break;
+      }
+    }
     if (!covered) out.push(d);
   }
   return out.sort((a, b) => a.startS - b.startS);

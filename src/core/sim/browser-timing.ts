@@ -18,6 +18,25 @@ export interface BrowserTiming {
   timestampResolutionS?: number;
   /** Spans with no events (e.g. page hidden), s, in nominal time. */
   gaps?: { startS: number; endS: number }[];
+  /** Events the busy main thread delays (docs/timing.md); none by default. */
+  late?: LateEvents;
+}
+
+/**
+ * A late event (Blink's repeating timer, docs/timing.md): with `probability` per event, its
+ * dispatch is delayed by D, uniform in (0, maxDelayS]; it carries the sensor value at its
+ * dispatch time; the timer ticks that fell within the delay are skipped (coalesced), or, with
+ * `catchUp`, fired right after it (two or more events in one tick, carrying the same value).
+ */
+export interface LateEvents {
+  probability: number;
+  maxDelayS: number;
+  catchUp?: boolean;
+}
+
+/** What a phone browser's main thread does to a long recording: 2 % of events up to 3 frames late. */
+export function realisticLateEvents(rateHz = 60): LateEvents {
+  return { probability: 0.02, maxDelayS: 3 / rateHz };
 }
 
 export function defaultTiming(rateHz = 60): BrowserTiming {
@@ -28,6 +47,10 @@ export function checkTiming(t: BrowserTiming): void {
   if (!(t.eventRateHz > 0) || !Number.isFinite(t.eventRateHz)) throw new Error(`eventRateHz must be > 0, got ${t.eventRateHz}`);
   if (t.sensorRateHz !== undefined && !(t.sensorRateHz > 0)) throw new Error(`sensorRateHz must be > 0, got ${t.sensorRateHz}`);
   for (const g of t.gaps ?? []) if (!(g.endS > g.startS)) throw new Error(`gap end must follow its start: ${g.startS}–${g.endS}`);
+  const l = t.late;
+  if (l && (!(l.probability >= 0 && l.probability <= 1) || !(l.maxDelayS > 0))) {
+    throw new Error(`late events need a probability in [0, 1] and maxDelayS > 0, got ${l.probability}, ${l.maxDelayS}`);
+  }
 }
 
 /**
@@ -48,6 +71,7 @@ export class EventClock {
   private readonly res: number;
   private readonly gaps: { startS: number; endS: number }[];
   private gapIdx = 0;
+  private catchUpLeft = 0;
 
   constructor(
     readonly timing: BrowserTiming,
@@ -70,14 +94,31 @@ export class EventClock {
   }
 
   advance(): void {
+    if (this.catchUpLeft > 0) {
+      // a tick skipped by a late event, fired right after it with the same sensor value
+      this.catchUpLeft--;
+      this.nominalS = this.e++ * this.eventDt;
+      this.timestampS += this.res > 0 ? this.res : 1e-4;
+      return;
+    }
     let t = this.e * this.eventDt;
     while (this.inGap(t)) t = ++this.e * this.eventDt;
     this.e++;
     this.nominalS = t;
-    // Latest sensor sample at or before the timer fires (1e-9: float guard on exact ticks).
-    this.sensorIndex = Math.floor(t * this.sensorHz + 1e-9);
+    const late = this.timing.late;
+    const delay = late && late.probability > 0 && this.rng.uniform() < late.probability ? late.maxDelayS * (1 - this.rng.uniform()) : 0;
+    const dispatch = t + delay;
+    if (delay > 0) {
+      // the ticks that fell within the delay: coalesced, or queued right behind this event
+      let missed = 0;
+      while ((this.e + missed) * this.eventDt <= dispatch && !this.inGap((this.e + missed) * this.eventDt)) missed++;
+      if (late!.catchUp) this.catchUpLeft = missed;
+      else this.e += missed;
+    }
+    // Latest sensor sample at or before the event fires (1e-9: float guard on exact ticks).
+    this.sensorIndex = Math.floor(dispatch * this.sensorHz + 1e-9);
     this.sensorTimeS = this.sensorIndex / this.sensorHz;
-    let ts = t;
+    let ts = dispatch;
     if (this.jitterSd > 0) {
       const j = this.jitterSd * this.rng.normal();
       ts += Math.max(-this.maxJitter, Math.min(this.maxJitter, j));

@@ -37,6 +37,7 @@ export class SampleStream {
   private readonly a = new Float64Array(3);
   private readonly g = new Float64Array(3);
   private lastSensor = -1;
+  private readonly sensorHz: number;
 
   constructor(
     readonly timeline: Timeline,
@@ -47,6 +48,7 @@ export class SampleStream {
   ) {
     this.clock = new EventClock(timing, createRng(subSeed(seed, 2)));
     const sensorDt = 1 / (timing.sensorRateHz ?? timing.eventRateHz);
+    this.sensorHz = timing.sensorRateHz ?? timing.eventRateHz;
     this.accErr = createSensorErrors(model.accel, sensorDt, createRng(subSeed(seed, 0)), model.flickerBand);
     this.gyroErr = createSensorErrors(model.gyro, sensorDt, createRng(subSeed(seed, 1)), model.flickerBand);
   }
@@ -56,16 +58,20 @@ export class SampleStream {
     return this.clock.peekNominalS();
   }
 
-  /** Write `count` events into `out` from index `offset`. */
-  fill(out: SampleBuffers, offset: number, count: number): void {
+  /**
+   * Write up to `count` events into `out` from index `offset`, stopping before an event whose
+   * nominal time is at or after `untilS`; returns how many were written.
+   */
+  fill(out: SampleBuffers, offset: number, count: number, untilS = Infinity): number {
     const { timeS, acc, gyro } = out;
     const clock = this.clock;
-    for (let k = offset; k < offset + count; k++) {
+    let k = offset;
+    for (; k < offset + count; k++) {
+      if (clock.peekNominalS() >= untilS) break;
       clock.advance();
-      if (clock.sensorIndex !== this.lastSensor) {
-        this.lastSensor = clock.sensorIndex;
-        this.sensorSample(clock.sensorTimeS);
-      }
+      // Every sensor sample is generated, also those no event carries (a late event, a sensor
+      // faster than the events): the sensor's own sequence does not depend on the delivery.
+      while (this.lastSensor < clock.sensorIndex) this.sensorSample(++this.lastSensor / this.sensorHz);
       timeS[k] = clock.timestampS;
       acc[0][k] = this.a[0];
       acc[1][k] = this.a[1];
@@ -74,6 +80,7 @@ export class SampleStream {
       gyro[1][k] = this.g[1];
       gyro[2][k] = this.g[2];
     }
+    return k - offset;
   }
 
   private sensorSample(tS: number): void {

@@ -1,6 +1,6 @@
 import type { CalibrationProfile, Mat3, Vec3 } from '../calibration/profile.ts';
 import type { Recording } from '../recording/recording.ts';
-import { deliveredEventCount, type BrowserTiming } from './browser-timing.ts';
+import { deliveredEventCount, realisticLateEvents, type BrowserTiming, type LateEvents } from './browser-timing.ts';
 import type { ImuErrorModel, SensorModel } from './error-model.ts';
 import { DEFAULT_FLICKER_BAND } from './flicker.ts';
 import { earthSite, type EarthSite } from './motion.ts';
@@ -23,6 +23,8 @@ export interface SimulateOptions extends ScenarioParams {
   jitterStdS?: number;
   timestampResolutionS?: number;
   gaps?: { startS: number; endS: number }[];
+  /** Events the busy main thread delays (browser-timing.ts LateEvents). */
+  late?: LateEvents;
   latDeg?: number;
   heightM?: number;
 }
@@ -76,6 +78,15 @@ export function resolvePreset(preset: string | SimPreset | undefined): SimPreset
   return p;
 }
 
+/**
+ * Timing as a phone browser stamps it (docs/timing.md): dispatch jitter 0.5 ms SD at Chrome's
+ * 0.1 ms resolution and 2 % of events up to 3 frames late (missed ticks coalesced, or with
+ * `catchUp` fired right after the late event).
+ */
+export function browserTimingOptions(rateHz = 60, catchUp = false): Pick<SimulateOptions, 'jitterStdS' | 'timestampResolutionS' | 'late'> {
+  return { jitterStdS: 0.0005, timestampResolutionS: 1e-4, late: { ...realisticLateEvents(rateHz), catchUp } };
+}
+
 export function timingFromOptions(o: SimulateOptions): BrowserTiming {
   return {
     eventRateHz: o.rateHz ?? 60,
@@ -83,6 +94,7 @@ export function timingFromOptions(o: SimulateOptions): BrowserTiming {
     jitterStdS: o.jitterStdS,
     timestampResolutionS: o.timestampResolutionS,
     gaps: o.gaps,
+    late: o.late,
   };
 }
 
@@ -97,11 +109,17 @@ export function simulateScenario(name: ScenarioName, options: SimulateOptions = 
   const site = earthSite(options.latDeg ?? 30.5, options.heightM ?? 0);
   const timing = timingFromOptions(options);
   const plan = planScenario(name, options);
-  const n = deliveredEventCount(timing, plan.durationS);
-  const buf = allocBuffers(n);
+  // late events without catch-up deliver fewer: fill until the duration, keep what came
+  const max = deliveredEventCount(timing, plan.durationS);
+  const full = allocBuffers(max);
   const stream = new SampleStream(plan.timeline, site, model, timing, seed);
   const CHUNK = 65536;
-  for (let k = 0; k < n; k += CHUNK) stream.fill(buf, k, Math.min(CHUNK, n - k));
+  let n = 0;
+  for (let written = 1; n < max && written > 0; ) {
+    written = stream.fill(full, n, Math.min(CHUNK, max - n), plan.durationS);
+    n += written;
+  }
+  const buf = n === max ? full : { timeS: full.timeS.slice(0, n), acc: full.acc.map((c) => c.slice(0, n)), gyro: full.gyro.map((c) => c.slice(0, n)) } as typeof full;
   const truth = buildTruth(plan, preset, model, site, timing, seed);
   const recording: Recording = {
     timeS: buf.timeS,

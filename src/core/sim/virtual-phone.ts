@@ -16,7 +16,7 @@ import { Timeline } from './timeline.ts';
 export interface VirtualPhoneConfig
   extends Pick<
     SimulateOptions,
-    'preset' | 'errorModel' | 'seed' | 'rateHz' | 'sensorRateHz' | 'jitterStdS' | 'timestampResolutionS' | 'latDeg' | 'heightM'
+    'preset' | 'errorModel' | 'seed' | 'rateHz' | 'sensorRateHz' | 'jitterStdS' | 'timestampResolutionS' | 'late' | 'latDeg' | 'heightM'
   > {
   /** Starting pose (default z_up, face up). */
   initialPose?: PoseSpec;
@@ -80,11 +80,12 @@ export function createVirtualPhone(config: VirtualPhoneConfig = {}): VirtualPhon
     timeline.holdUntil(stream.nextNominalS);
     return timeline.endS;
   };
-  const take = (count: number): VirtualChunk => {
+  const take = (count: number, untilS = Infinity): VirtualChunk => {
     const n = Math.max(0, Math.floor(count));
     const b: SampleBuffers = allocBuffers(n);
-    if (n > 0) stream.fill(b, 0, n);
-    return { timeS: b.timeS, accMps2: b.acc, gyroDps: b.gyro };
+    const k = n > 0 ? stream.fill(b, 0, n, untilS) : 0;
+    const cut = <A extends Float64Array>(a: A) => (k === n ? a : (a.slice(0, k) as A));
+    return { timeS: cut(b.timeS), accMps2: b.acc.map(cut) as SampleBuffers['acc'], gyroDps: b.gyro.map(cut) as SampleBuffers['gyro'] };
   };
   const dueCount = (tS: number) => Math.max(0, Math.floor((tS - stream.nextNominalS) / dt + 1e-9) + 1);
 
@@ -103,9 +104,9 @@ export function createVirtualPhone(config: VirtualPhoneConfig = {}): VirtualPhon
       return { startS, endS: timeline.endS };
     },
     next: take,
-    until: (tS) => take(dueCount(tS)),
+    until: (tS) => take(dueCount(tS), tS + 1e-9),
     sampleAt(tS) {
-      const c = take(dueCount(tS));
+      const c = take(dueCount(tS), tS + 1e-9);
       const i = c.timeS.length - 1;
       if (i < 0) return null;
       return {

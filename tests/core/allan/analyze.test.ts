@@ -8,6 +8,7 @@ import { tauGrid } from '../../../src/core/allan/tau-grid.ts';
 import { isDataError } from '../../../src/core/errors.ts';
 import type { Recording } from '../../../src/core/recording/recording.ts';
 import { syntheticRecording } from './synthetic-imu.ts';
+import { createRng } from '../../../src/core/random/seeded.ts';
 
 const white = { whiteN: 0.01 };
 const six = [white, white, white, white, white, white];
@@ -135,16 +136,32 @@ describe('analyzeAllan', () => {
     expect(first.span.samples).toBe(10_000);
   });
 
-  it('jitter: as-is below 1 %, resampled below 10 %, refused above', () => {
+  it('jittered stamps on a fixed-rate clock: values used as they are (30 % of dt, alternating)', () => {
     const rec = syntheticRecording(10_000, 100, six);
     const jitter = (frac: number) => {
       const t = rec.timeS.slice();
       for (let i = 0; i < t.length; i++) t[i] += (i % 2 ? 1 : -1) * frac * 0.01 * 0.5;
       return { ...rec, timeS: t };
     };
-    expect(analyzeAllan(jitter(0.005)).span.timing).toBe('as-is');
-    expect(analyzeAllan(jitter(0.05)).span.timing).toBe('resampled');
-    expect(() => analyzeAllan(jitter(0.3))).toThrow(/jitter/);
+    const clean = analyzeAllan(rec);
+    for (const frac of [0.005, 0.05, 0.3]) {
+      const r = analyzeAllan(jitter(frac));
+      expect(r.span.timing).toBe('as-is');
+      // ±frac·dt/2 alternating: SD frac·dt/2; 2 %: the phase loop settles over its first ~200 samples
+      expect(Math.abs(r.span.jitter_ms / (frac * 10 * 0.5) - 1)).toBeLessThan(0.02);
+      // the same values in the same slots: the same curve to rounding
+      r.axes.gyro_x.adev.forEach((v, i) => expect(v).toBeCloseTo(clean.axes.gyro_x.adev[i], 12));
+    }
+  });
+
+  it('stamps that follow no fixed-rate clock are resampled, and the note says it lowers short τ', () => {
+    const rec = syntheticRecording(10_000, 100, six);
+    let acc = 0;
+    const rng = createRng(3);
+    const t = Float64Array.from(rec.timeS, () => (acc += 0.01 * (0.2 + 1.6 * rng.uniform()))); // dt uniform in 2–18 ms
+    const r = analyzeAllan({ ...rec, timeS: t });
+    expect(r.span.timing).toBe('resampled');
+    expect(r.notes.map((n) => n.code)).toContain('allan.timingResampled');
   });
 
   it('calibration: compensation removes the bias (σ unchanged for a pure bias) and is named', () => {

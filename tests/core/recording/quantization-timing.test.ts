@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { detectQuantization } from '../../../src/core/recording/quantization.ts';
-import { detectTimestampGaps, mergeGaps, timingStats } from '../../../src/core/recording/timing.ts';
+import { analyzeTiming, detectTimestampGaps, mergeGaps } from '../../../src/core/recording/timing.ts';
 import { createRng } from '../../../src/core/random/seeded.ts';
 
 describe('quantization step detection', () => {
@@ -33,12 +33,13 @@ describe('quantization step detection', () => {
 describe('timing and gaps', () => {
   it('derives rate and jitter from timestamps', () => {
     const t = Float64Array.from({ length: 601 }, (_, i) => i / 60);
-    const s = timingStats(t);
+    const s = analyzeTiming(t);
     expect(s.sampleRateHz).toBeCloseTo(60, 9);
     expect(s.jitterS).toBeLessThan(1e-12);
+    expect(s.counts.missedFrames).toBe(0);
   });
 
-  it('marks an interval longer than 2x the median as a gap and merges event gaps', () => {
+  it('marks an interval longer than the bridge limit (0.25 s at 100 Hz) as a gap and merges event gaps', () => {
     const t = Float64Array.from([0, 0.01, 0.02, 0.03, 0.5, 0.51, 0.52]);
     const gaps = detectTimestampGaps(t);
     expect(gaps).toEqual([{ startS: 0.03, endS: 0.5, reason: 'timestamp' }]);

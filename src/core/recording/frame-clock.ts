@@ -1,0 +1,163 @@
+/**
+ * The timing model of a recording (docs/timing.md). Phone browsers deliver motion events on a
+ * fixed-rate timer (≈ 60 Hz, sample-and-hold), stamped with their *dispatch* time: an event the
+ * busy main thread delays arrives late, the timer skips the ticks it missed, and some engines
+ * deliver a missed tick right after the late one (two events in one tick). Native loggers stamp
+ * with the sensor clock, which is regular. So the samples of a recording belong to the *slots*
+ * of one fixed-rate clock, t_n ≈ t_0 + n·T, and what goes wrong is one of:
+ *
+ * - a **late or dropped frame**: a slot that received no sample (the event came in a later slot,
+ *   or never); short holes of such slots are *bridged* for the analyses (see `BRIDGE_LIMIT_S`);
+ * - a **doubled frame**: two samples in one slot (the later one is the newer value);
+ * - a **gap**: a hole longer than the bridge limit (a stopped sensor, a hidden page): never
+ *   bridged, it splits the record.
+ *
+ * `FrameClock` assigns each timestamp to a slot, one sample at a time (the recorder uses it live,
+ * the analyses in batch, with the same rules, so the live counter and the saved session agree).
+ * The slot phase is tracked by a first-order loop (gain `PHASE_GAIN`), so a clock that drifts
+ * against the period estimate stays locked; a sample that lands more than half a period after its
+ * slot and is followed by one in the same slot is moved back into the empty slot it was late for.
+ */
+
+/** Longest hole (interval between two samples) that is bridged for the analyses, s. */
+export const BRIDGE_LIMIT_S = 0.25;
+/** For slow streams: holes up to this many periods are bridged even when longer than 0.25 s. */
+export const BRIDGE_LIMIT_PERIODS = 3;
+/** Gain of the slot-phase loop: the phase follows the timestamps over ~64 samples (≈ 1 s at 60 Hz). */
+const PHASE_GAIN = 1 / 64;
+
+/** An interval longer than this is a gap: max(0.25 s, 3 periods). */
+export function gapThresholdS(periodS: number): number {
+  return Math.max(BRIDGE_LIMIT_S, BRIDGE_LIMIT_PERIODS * periodS);
+}
+
+/** What the clock counted so far. */
+export interface FrameCounts {
+  /** Slots without a sample inside bridged holes (late or dropped frames). */
+  missedFrames: number;
+  /** Holes (runs of missed slots) that were bridged. */
+  bridgedHoles: number;
+  /** Longest bridged hole, in missed slots. */
+  longestHoleFrames: number;
+  /** Samples that landed in a slot already taken (the later one is kept on the grid). */
+  doubledFrames: number;
+  /** Slots reclaimed by moving late samples back into the hole before them. */
+  lateSamples: number;
+  /** Intervals longer than the bridge limit (gaps). */
+  gaps: number;
+  /** Sum of squared timestamp residuals against the slot grid, s², and how many. */
+  residualSumSq: number;
+  residualCount: number;
+}
+
+/** At most this many samples after a hole may be moved back into it (late samples). */
+const MAX_SHIFT_RUN = 8;
+
+/**
+ * Incremental slot assignment for timestamps on a clock of period `periodS`. `push(t)` returns
+ * the slot of sample t. A sample that arrives in a slot already taken, while a hole lies among
+ * the last few samples before it, means the samples since that hole came late: they are moved
+ * back by one slot (a burst of catch-up events after a late one resolves this way). Read
+ * `shifts` after each push when you keep the slots: for each entry r, the r samples before this
+ * one moved back by one slot.
+ */
+export class FrameClock {
+  /** Slot of the sample pushed last. */
+  slot = 0;
+  /** Moves made by the last push: each entry r moved the r samples before it back one slot. */
+  readonly shifts: number[] = [];
+  /** True when the interval before the last sample was a gap. */
+  lastWasGap = false;
+  readonly counts: FrameCounts = {
+    missedFrames: 0,
+    bridgedHoles: 0,
+    longestHoleFrames: 0,
+    doubledFrames: 0,
+    lateSamples: 0,
+    gaps: 0,
+    residualSumSq: 0,
+    residualCount: 0,
+  };
+  readonly gapThresholdS: number;
+  private n = 0;
+  private lastT = NaN;
+  /** Expected timestamp of the current slot (grid time plus the typical dispatch delay). */
+  private expectS = NaN;
+  /** Recent holes: empty slots, and the index of the first sample after them. */
+  private readonly holes: { size: number; after: number }[] = [];
+
+  constructor(readonly periodS: number) {
+    if (!(periodS > 0) || !Number.isFinite(periodS)) throw new Error(`FrameClock: period must be > 0 s, got ${periodS}`);
+    this.gapThresholdS = gapThresholdS(periodS);
+  }
+
+  push(tS: number): number {
+    const T = this.periodS;
+    const c = this.counts;
+    this.shifts.length = 0;
+    const i = this.n++;
+    if (i === 0) return this.restart(tS, 0);
+    const dt = tS - this.lastT;
+    if (dt > this.gapThresholdS) {
+      // a gap: the slot count goes on (for a monotone index), the phase starts afresh
+      c.gaps++;
+      return this.restart(tS, this.slot + Math.max(1, Math.round(dt / T)));
+    }
+    this.lastWasGap = false;
+    this.lastT = tS;
+    this.forgetOldHoles(i);
+    let step = Math.round((tS - this.expectS) / T);
+    while (step <= 0 && this.holes.length > 0) {
+      // the samples since the latest hole came late: they belong one slot earlier
+      const h = this.holes[this.holes.length - 1];
+      this.shifts.push(i - h.after);
+      this.slot--;
+      this.expectS -= T;
+      c.missedFrames--;
+      c.lateSamples++;
+      if (--h.size === 0) {
+        c.bridgedHoles--;
+        this.holes.pop();
+      }
+      step++;
+    }
+    if (step <= 0) {
+      c.doubledFrames++;
+      step = 0;
+    }
+    if (step >= 2) {
+      this.holes.push({ size: step - 1, after: i, });
+      c.missedFrames += step - 1;
+      c.bridgedHoles++;
+    }
+    this.slot += step;
+    this.expectS += step * T;
+    const residual = tS - this.expectS;
+    c.residualSumSq += residual * residual;
+    c.residualCount++;
+    this.expectS += PHASE_GAIN * residual;
+    return this.slot;
+  }
+
+  /** Counts the open holes into the longest one (call once after the last push). */
+  closeHole(): void {
+    this.forgetOldHoles(Infinity);
+  }
+
+  /** Holes more than MAX_SHIFT_RUN samples back can no longer shrink: final. */
+  private forgetOldHoles(i: number): void {
+    const h = this.holes;
+    while (h.length && i - h[0].after > MAX_SHIFT_RUN) {
+      const size = h.shift()!.size;
+      if (size > this.counts.longestHoleFrames) this.counts.longestHoleFrames = size;
+    }
+  }
+
+  private restart(tS: number, slot: number): number {
+    this.closeHole();
+    this.lastT = tS;
+    this.expectS = tS;
+    this.lastWasGap = this.n > 1;
+    return (this.slot = slot);
+  }
+}
