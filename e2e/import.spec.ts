@@ -1,6 +1,8 @@
 import { expect, test } from '@playwright/test';
 import { sessionCsvText } from '../src/core/csv/session-csv-format.ts';
-import { phyphoxZip, TRUTH_ACC, TRUTH_GYRO } from '../tests/core/import/fixtures.ts';
+import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { phyphoxExport, phyphoxZip, sensorLoggerExport, TRUTH_ACC, TRUTH_GYRO } from '../tests/core/import/fixtures.ts';
 import { smallRecording, tid } from './support.ts';
 
 async function chooseFile(page: import('@playwright/test').Page, name: string, mimeType: string, buffer: Buffer) {
@@ -40,4 +42,37 @@ test('a phyphox ZIP export imports with its gyro in deg/s and merged onto the ac
   // 500 samples with 0.01 m/s² and 0.001 rad/s (0.057 °/s) noise: 5 σ of the mean is 2.2e-3 m/s², 0.013 °/s
   expect(Math.abs(mean('acc_z_mps2') - TRUTH_ACC[2])).toBeLessThan(2.5e-3);
   expect(Math.abs(mean('gyro_x_dps') - (TRUTH_GYRO[0] * 180) / Math.PI)).toBeLessThan(0.015); // rad/s → deg/s
+});
+
+test('several files of one phyphox export chosen at once import as one export', async ({ page }) => {
+  const { files } = phyphoxExport({ durationS: 3 });
+  await page.goto('./#/sessions');
+  await tid(page, 'import-file').setInputFiles(['Accelerometer.csv', 'Gyroscope.csv'].map((name) => ({ name, mimeType: 'text/csv', buffer: Buffer.from(files[name]) })));
+  await expect(tid(page, 'import-detected')).toContainText('phyphox-folder');
+  await expect(tid(page, 'import-detected')).toContainText('300');
+});
+
+test('a Sensor Logger export folder (folder picker) imports, with meta files mapped like the ZIP entries', async ({ page }) => {
+  const dir = join('.cache', 'test', 'e2e-folder', '2024-01-01_10-00-00');
+  rmSync(dir, { recursive: true, force: true });
+  mkdirSync(dir, { recursive: true });
+  for (const [name, text] of Object.entries(sensorLoggerExport({ platform: 'ios', durationS: 2, accFiles: ['Accelerometer'], gravity: true }).files)) {
+    writeFileSync(join(dir, name), text);
+  }
+  await page.goto('./#/sessions');
+  await tid(page, 'import-folder').setInputFiles(dir);
+  await expect(tid(page, 'import-detected')).toContainText('sensor-logger-folder');
+  await expect(tid(page, 'import-detected')).toContainText('Accelerometer.csv + Gravity.csv');
+  await tid(page, 'import-save').click();
+  await expect(tid(page, 'import-done')).toBeVisible();
+});
+
+test('a folder that is not an export is refused with a sentence naming it', async ({ page }) => {
+  const dir = join('.cache', 'test', 'e2e-folder', 'Holiday photos');
+  mkdirSync(dir, { recursive: true });
+  writeFileSync(join(dir, 'list.csv'), 'item,price\nbread,2\n');
+  await page.goto('./#/sessions');
+  await tid(page, 'import-folder').setInputFiles(dir);
+  await expect(tid(page, 'import-error')).toContainText('Holiday photos: a folder that is neither a phyphox nor a Sensor Logger export (CSV files: list.csv)');
+  await expect(tid(page, 'session-row')).toHaveCount(0);
 });

@@ -1,4 +1,4 @@
-import { createImporter, describeImport, type ImportDescription } from '../core/import/import.ts';
+import { createFolderImporter, createImporter, describeImport, folderEntryPath, folderNameOf, type ImportDescription } from '../core/import/import.ts';
 import { formatSessionCsv } from '../core/csv/session-csv-format.ts';
 import { minMaxEnvelope, type Envelope } from '../core/recording/decimate.ts';
 import { channelColumns, type Recording } from '../core/recording/recording.ts';
@@ -94,6 +94,22 @@ export const sessionsApi = {
     });
   },
 
+  /**
+   * Import step 1 for an unzipped export: the files of a folder picker (`webkitRelativePath`
+   * `MyExport/meta/time.csv` → entry `meta/time.csv`) or several files chosen at once, read as
+   * the entries of one export by the same parsers as its ZIP. One file on its own goes through
+   * `prepareImport` (a ZIP or CSV as before).
+   */
+  prepareFolderImport(files: File[], jobId: number, onProgress: ProgressFn): Promise<WorkerResult<PreparedImport>> {
+    return guarded(jobId, async () => {
+      const name = folderNameOf(files[0]?.webkitRelativePath ?? '') ?? files.map((f) => f.name).slice(0, 3).join(', ');
+      const rec = await parseFolder(files, name, jobId, onProgress);
+      pendingImports.set(jobId, { rec, fileName: name });
+      onProgress(1, 'read');
+      return { importId: jobId, description: describeImport(rec), summary: summarizeRecording(rec) };
+    });
+  },
+
   /** Import step 2: store the prepared recording as a new session, in one transaction. */
   commitImport(importId: number, kind: ExperimentKind, nowEpochMs: number): Promise<WorkerResult<ImportOutcome>> {
     return guarded(undefined, async () => {
@@ -172,6 +188,26 @@ async function addExamples(nowEpochMs: number, jobId: number, onProgress: Progre
 }
 
 const SLICE_BYTES = 1 << 20;
+
+async function parseFolder(files: File[], name: string, jobId: number, onProgress: ProgressFn): Promise<Recording> {
+  const importer = createFolderImporter(name);
+  const total = files.reduce((n, f) => n + f.size, 0) || 1;
+  let done = 0;
+  for (const file of files) {
+    const sink = importer.entry(folderEntryPath(file.webkitRelativePath, file.name));
+    if (sink) {
+      for (let at = 0; at < file.size; at += SLICE_BYTES) {
+        checkCancelled(jobId);
+        sink.push(new Uint8Array(await file.slice(at, at + SLICE_BYTES).arrayBuffer()));
+        onProgress((0.95 * (done + Math.min(file.size, at + SLICE_BYTES))) / total, 'reading');
+        await yieldToEvents();
+      }
+      sink.finish();
+    }
+    done += file.size;
+  }
+  return importer.finish();
+}
 
 async function parseFile(file: File, jobId: number, onProgress: ProgressFn): Promise<Recording> {
   const importer = createImporter(file.name, { totalBytes: file.size });

@@ -12,14 +12,20 @@ import { sayFailure, sayText } from '../i18n/core-text.ts';
  * (format, streams, rate, duration, conventions applied), then save on the user's word. Any
  * problem shows where it is; nothing is stored.
  */
-export async function runImport(ctx: AppContext, file: File, status: HTMLElement, onSaved: () => void): Promise<void> {
+export async function runImport(ctx: AppContext, input: File | File[], status: HTMLElement, onSaved: () => void): Promise<void> {
+  // several files (a folder picker, or a multiple choice) are one export's files; one is a ZIP or CSV
+  const files = Array.isArray(input) ? input : [input];
+  const folder = files.length > 1 || files[0].webkitRelativePath.includes('/');
+  const shownName = folder ? (files[0].webkitRelativePath.split('/')[0] || files.map((f) => f.name).slice(0, 3).join(', ')) : files[0].name;
   const jobId = ctx.nextJobId();
   const bar = h('progress', { max: 1, value: 0, 'aria-label': t('progressLabel') });
   const cancel = h('button', { onclick: () => void ctx.worker.cancel(jobId) }, t('cancel'));
-  replaceChildren(status, h('div', { class: 'card' }, h('p', {}, t('reading', { file: file.name })), bar, cancel));
-  const res = await ctx.worker.prepareImport(file, jobId, proxy((f: number) => {
+  replaceChildren(status, h('div', { class: 'card' }, h('p', {}, t('reading', { file: shownName })), bar, cancel));
+  const onProgress = proxy((f: number) => {
     bar.value = f;
-  }));
+  });
+  const res = folder ? await ctx.worker.prepareFolderImport(files, jobId, onProgress) : await ctx.worker.prepareImport(files[0], jobId, onProgress);
+  const file = { name: shownName };
   if (!res.ok) {
     replaceChildren(status, h('div', { class: `notice ${res.cancelled ? '' : 'error'}`, testid: 'import-error' },
       res.cancelled ? t('cancelled') : t('failed', { message: sayFailure(res) })));
@@ -69,7 +75,7 @@ function detectedCard(ctx: AppContext, p: PreparedImport, fileName: string, stat
   ];
   return h('div', { class: 'card', testid: 'import-detected' },
     h('h3', {}, t('detectedIn', { file: d.fileName ?? fileName })),
-    h('table', {}, h('tbody', {}, rows.map(([k, v]) => h('tr', {}, h('th', { scope: 'row', style: 'white-space:nowrap' }, k), h('td', {}, v))))),
+    h('table', {}, h('tbody', {}, rows.map(([k, v]) => h('tr', {}, h('th', { scope: 'row', style: 'white-space:nowrap' }, k), h('td', { style: 'overflow-wrap:anywhere' }, v))))),
     d.warnings.map((w) => h('div', { class: 'notice' }, sayText(w))),
     h('label', {}, t('useFor')), kind,
     h('div', { class: 'row', style: 'margin-top:.5rem' }, save, discard));

@@ -12,15 +12,20 @@ export const sessionsScreen: Screen = (root, ctx) => {
   const list = h('div', { testid: 'session-list' });
   const storage = h('p', { class: 'muted', testid: 'storage-estimate' });
   const importStatus = h('div', { testid: 'import-status', role: 'status' });
-  const fileInput = h('input', { type: 'file', accept: '.csv,.zip,.txt,text/csv,application/zip', testid: 'import-file', class: 'sr-only', id: 'import-file' });
-  fileInput.addEventListener('change', () => {
-    const f = fileInput.files?.[0];
-    if (f) void importFile(f);
-    fileInput.value = '';
-  });
+  // one ZIP/CSV, or several files of one export at once; a second picker takes a whole folder
+  const fileInput = h('input', { type: 'file', multiple: true, accept: '.csv,.zip,.txt,text/csv,application/zip', testid: 'import-file', class: 'sr-only', id: 'import-file' });
+  const folderInput = h('input', { type: 'file', testid: 'import-folder', class: 'sr-only', id: 'import-folder' });
+  folderInput.setAttribute('webkitdirectory', '');
+  for (const input of [fileInput, folderInput]) {
+    input.addEventListener('change', () => {
+      const files = [...(input.files ?? [])];
+      if (files.length) void importFiles(files.length === 1 && !files[0].webkitRelativePath ? files[0] : files);
+      input.value = '';
+    });
+  }
 
-  function importFile(file: File) {
-    void runImport(ctx, file, importStatus, () => void refresh());
+  function importFiles(files: File | File[]) {
+    void runImport(ctx, files, importStatus, () => void refresh());
   }
 
   async function refresh() {
@@ -56,7 +61,8 @@ export const sessionsScreen: Screen = (root, ctx) => {
     h('h2', {}, t('title')),
     h('div', { class: 'row' },
       h('a', { class: 'button primary grow', href: '#/record' }, t('record')),
-      h('label', { class: 'button grow', for: 'import-file', style: 'margin:0' }, t('importFile')), fileInput),
+      h('label', { class: 'button grow', for: 'import-file', style: 'margin:0' }, t('importFile')), fileInput,
+      h('label', { class: 'button grow', for: 'import-folder', style: 'margin:0' }, t('importFolder')), folderInput),
     h('p', { class: 'muted' }, t('importFormats')),
     importStatus, list, storage,
   );

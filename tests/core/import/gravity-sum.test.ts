@@ -3,7 +3,7 @@ import { DataError } from '../../../src/core/errors.ts';
 import { describeImport, importBytes } from '../../../src/core/import/import.ts';
 import { ACC_SIGMA, sensorLoggerExport, TRUTH_ACC, zip } from './fixtures.ts';
 
-const mean = (a: Float64Array) => a.reduce((s, v) => s + v, 0) / a.length;
+const mean = (a: ArrayLike<number>) => Array.from(a).reduce((s, v) => s + v, 0) / a.length;
 const META_ANDROID =
   'version,device name,recording epoch time,recording time,recording timezone,platform,appVersion,sensors,sampleRateMs,standardisation,platform version\n' +
   '3,Pixel 8,1700000000000,2023-11-14_22-13-20,Europe/Berlin,android,1.32.1,"Accelerometer|Gravity|Gyroscope",10,false,14\n';
