@@ -5,12 +5,15 @@ import type { AttitudeDeg } from '../core/ins/alignment.ts';
 import { DEFAULT_TABLE_TIMES_S, predictedDrift, runDrift, staticEquivalentBiases, type DriftOptions, type DriftResult, type PredictedRow } from '../core/ins/drift.ts';
 import { indexRange, sliceRecording, type Recording } from '../core/recording/recording.ts';
 import { RAD_PER_DEG } from '../core/units.ts';
+import { INS_TEXTS } from '../core/ins/texts.ts';
 import { sessionRecording } from './api-sessions.ts';
 import { checkCancelled, isCancelled, yieldToEvents } from './jobs.ts';
 import { profileById } from './profiles.ts';
 import { guarded, type ProgressFn, type WorkerResult } from './result.ts';
 import { DataError } from '../core/errors.ts';
 import { WORKER_TEXTS as T } from './texts.ts';
+import { detectStillness } from '../core/stillness/detect.ts';
+import type { StillnessView } from './api-leveling.ts';
 
 /** Which error model compensates the data: none (raw only), a stored profile, or the simulator's truth. */
 export type DriftProfileChoice = { kind: 'none' } | { kind: 'stored'; id: string } | { kind: 'truth' };
@@ -25,8 +28,11 @@ export interface DriftRequest {
   profile: DriftProfileChoice;
   holdHeight?: boolean;
   everyS?: number;
-  /** Integrate only the first `durationS` seconds (default: the whole session). */
+  /** Integrate only the first `durationS` seconds (default: the whole session), from `fromS` when given. */
   durationS?: number;
+  /** Only [fromS, toS] (session seconds): a still span picked by the student (docs/stillness.md). */
+  fromS?: number;
+  toS?: number;
   tableTimesS?: number[];
 }
 
@@ -60,6 +66,8 @@ export interface DriftSessionResult {
   /** Whole session length and the span handed to the INS, s. */
   sessionDurationS: number;
   usedDurationS: number;
+  /** Where the phone moved in the whole session, and its longest still span (session seconds). */
+  stillness: StillnessView;
 }
 
 /** Experiment 4: strapdown drift of a still session, raw and compensated side by side. */
@@ -73,7 +81,8 @@ async function driftSession(sessionId: string, req: DriftRequest, jobId: number,
   onProgress(0, 'reading the session');
   const full = await sessionRecording(sessionId);
   checkCancelled(jobId);
-  const rec = firstSeconds(full, req.durationS);
+  const still = detectStillness(full);
+  const rec = firstSeconds(spanOfSession(full, req.fromS, req.toS), req.durationS);
   const { profile, source } = await chosenProfile(full, req.profile);
   const options: DriftOptions = {
     latDeg: req.latDeg,
@@ -84,6 +93,7 @@ async function driftSession(sessionId: string, req: DriftRequest, jobId: number,
     holdHeight: req.holdHeight,
     everyS: req.everyS,
     tableTimesS: req.tableTimesS,
+    stillness: still,
   };
   const share = profile ? 0.5 : 1;
   // runDrift is synchronous: a cancel posted meanwhile is seen here, between the runs (and the
@@ -110,7 +120,15 @@ async function driftSession(sessionId: string, req: DriftRequest, jobId: number,
     prediction,
     sessionDurationS: spanOf(full),
     usedDurationS: spanOf(rec),
+    stillness: { startS: still.startS, endS: still.endS, moving: still.moving, longestStill: still.longestStill, stillFraction: still.stillFraction },
   };
+}
+
+function spanOfSession(rec: Recording, fromS: number | undefined, toS: number | undefined): Recording {
+  if ((fromS === undefined && toS === undefined) || rec.timeS.length === 0) return rec;
+  const [start, end] = indexRange(rec.timeS, fromS ?? -Infinity, toS ?? Infinity);
+  if (end - start < 2) throw new DataError({ field: 'from', text: INS_TEXTS('spanEmpty', { from: String(fromS ?? ''), to: String(toS ?? ''), n: Math.max(0, end - start) }) });
+  return sliceRecording(rec, start, end);
 }
 
 const spanOf = (r: Recording) => (r.timeS.length > 1 ? r.timeS[r.timeS.length - 1] - r.timeS[0] : 0);

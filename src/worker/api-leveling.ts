@@ -9,6 +9,10 @@ import { profileById } from './profiles.ts';
 import { guarded, type WorkerResult } from './result.ts';
 import { DataError } from '../core/errors.ts';
 import { WORKER_TEXTS as T } from './texts.ts';
+import { detectStillness, type MovingSpan, type TimeSpan } from '../core/stillness/detect.ts';
+import { movedText } from '../core/stillness/describe.ts';
+import { STILLNESS_TEXTS } from '../core/stillness/texts.ts';
+import type { CoreText } from '../core/text.ts';
 
 /**
  * Experiment 3 (initial leveling) in the worker. Reference angles entered by the student are
@@ -35,6 +39,18 @@ export interface LevelSessionOptions {
   profileId?: string;
   /** Compensate with the simulator's truth (example sessions only). */
   truthProfile?: boolean;
+  /** Only [fromS, toS] (session seconds): steps clipped to it; without steps, the span itself. */
+  fromS?: number;
+  toS?: number;
+}
+
+/** Where the phone moved in the whole session (stillness/detect.ts), for the plot and the picker. */
+export interface StillnessView {
+  startS: number;
+  endS: number;
+  moving: MovingSpan[];
+  longestStill: TimeSpan | null;
+  stillFraction: number;
 }
 
 export interface LevelSessionResult {
@@ -48,6 +64,9 @@ export interface LevelSessionResult {
   hasTruth: boolean;
   /** The simulated site's gravity, m/s² (example sessions). */
   truthGravityMps2: number | null;
+  stillness: StillnessView;
+  /** One sentence per step that contains motion (its angles average over it). */
+  motion: CoreText[];
 }
 
 export function refKey(label: string, angle: 'roll' | 'pitch'): string {
@@ -138,7 +157,8 @@ export const levelingApi = {
       const pos = positionSteps(rec.steps);
       const profile = opts.truthProfile ? truthProfileOf(rec) : await profileById(opts.profileId);
       const view: Recording = pos.length ? { ...rec, steps: pos } : rec;
-      const steps = levelSteps(view, { gravityMps2: opts.gravityMps2, profile, fileName: rec.meta.name });
+      const still = detectStillness(rec);
+      const steps = levelSteps(view, { gravityMps2: opts.gravityMps2, profile, fileName: rec.meta.name, fromS: opts.fromS, toS: opts.toS, stillness: still });
       const truth = parseTruth(rec.meta.extra);
       return {
         sessionName: rec.meta.name ?? 'session',
@@ -148,6 +168,10 @@ export const levelingApi = {
         references: levelReferences(steps.map((s) => s.label), rec.meta.extra),
         hasTruth: truth !== null,
         truthGravityMps2: typeof truth?.gravity === 'number' ? truth.gravity : null,
+        stillness: { startS: still.startS, endS: still.endS, moving: still.moving, longestStill: still.longestStill, stillFraction: still.stillFraction },
+        motion: steps
+          .filter((st) => st.moving.length)
+          .map((st) => STILLNESS_TEXTS('levelStepMovedShort', { step: st.label, moved: movedText(st.moving) })),
       };
     });
   },

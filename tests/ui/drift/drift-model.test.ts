@@ -73,6 +73,7 @@ describe('drift screen model on the example drift session (simulated, known trut
     prediction: predict(truth, compensated, raw.series.t_s, [30, 60, 120]),
     sessionDurationS: 120,
     usedDurationS: raw.duration_s,
+    stillness: { startS: 0, endS: 120, moving: [], longestStill: { startS: 0, endS: 120 }, stillFraction: 1 },
   };
   const student = { atS: 60, horizontalM: 100, speedMps: 2 };
 

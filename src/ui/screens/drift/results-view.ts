@@ -1,3 +1,4 @@
+import { longestStillText, movedText } from '../../../core/stillness/describe.ts';
 import { fmt, fmtDuration, h, replaceChildren } from '../../dom.ts';
 import { driftPlotText, plotDrift, type DriftRunsShown } from '../../plots/drift-plot.ts';
 import { tDrift as t } from '../../i18n/messages/drift.ts';
@@ -23,6 +24,7 @@ export function renderResults(root: HTMLElement, x: ResultsInput): void {
   const { res, student } = x;
   const plotsBox = h('div', { testid: 'drift-plots' }, h('p', { class: 'muted' }, t('drawingPlots')));
   root.append(
+    motionNotice(res),
     summary(res),
     studentCard(res, student) ?? '',
     h('h3', {}, t('driftAtTitle')),
@@ -101,6 +103,15 @@ function tableCard(q: QuantityTable, hasComp: boolean): HTMLElement {
         hasPred ? cell(r.predicted, 'predicted', r.tS) : null,
         hasNoise ? cell(r.noise, 'noise', r.tS) : null,
         hasStudent ? cell(r.student, 'student', r.tS) : null)))));
+}
+
+/** The phone moved inside the integrated span: said first and loudly, with the still span to pick. */
+function motionNotice(res: DriftSessionResult): HTMLElement | string {
+  const moving = res.raw.moving;
+  if (!moving.length) return '';
+  return h('div', { class: 'notice error', role: 'alert', testid: 'drift-motion' },
+    h('strong', {}, t('motionTitle')), ' ', sayText(movedText(moving)), '. ',
+    sayText(longestStillText(res.stillness.longestStill)), '. ', t('motionPick'));
 }
 
 function notesCard(res: DriftSessionResult, holdHeight: boolean): HTMLElement {

@@ -93,6 +93,9 @@ export async function driftSetupForm(ctx: AppContext, selectedId?: string): Prom
   // A course fixes the drift test's length so every phone's drift is compared at the same time.
   const courseDriftS = courseOverrides(ctx.settings).driftS;
   const duration = numberField('drift-duration', t('durationLabel'), courseDriftS !== undefined ? String(courseDriftS) : '', { min: '1' });
+  // A still span of the session (docs/stillness.md): the drift test assumes zero motion.
+  const fromS = numberField('drift-from', t('spanFrom'), '');
+  const toS = numberField('drift-to', t('spanTo'), '');
 
   const el = h('div', { class: 'card stack', testid: 'drift-setup' },
     h('label', { for: 'drift-session-select' }, t('sessionLabel')), picked.el,
@@ -101,7 +104,9 @@ export async function driftSetupForm(ctx: AppContext, selectedId?: string): Prom
     h('label', { for: 'drift-attitude-mode' }, t('attitudeLabel')), mode, levelBox, enteredBox,
     h('p', { class: 'muted', testid: 'drift-convention' }, t('convention', { convention: t('conventionText') })),
     h('label', { for: 'drift-hold', class: 'drift-check' }, hold, h('span', {}, t('holdHeight'))),
-    duration.el);
+    duration.el,
+    h('p', { class: 'muted' }, t('spanHelp')),
+    h('div', { class: 'row' }, fromS.el, toS.el));
   picked.el.id = 'drift-session-select';
   profile.id = 'drift-profile-select';
 
@@ -132,6 +137,13 @@ export async function driftSetupForm(ctx: AppContext, selectedId?: string): Prom
       if (!(d > 0)) return { problem: t('durationProblem') };
       request.durationS = d;
     }
+    const a = fromS.input.value.trim() === '' ? undefined : n(fromS.input);
+    const b = toS.input.value.trim() === '' ? undefined : n(toS.input);
+    if ((a !== undefined && !Number.isFinite(a)) || (b !== undefined && !Number.isFinite(b)) || (a !== undefined && b !== undefined && !(b > a))) {
+      return { problem: t('spanProblem') };
+    }
+    request.fromS = a;
+    request.toS = b;
     return { sessionId: s.id, sessionName: s.name, request };
   };
   return { el, read };

@@ -1,5 +1,5 @@
 import type { Screen } from '../../context.ts';
-import { h, replaceChildren } from '../../dom.ts';
+import { fmt, h, replaceChildren } from '../../dom.ts';
 import { localGravity } from '../../gravity.ts';
 import { profilePicker } from '../../components/profile-picker.ts';
 import { levelingPlotText, plotLevelingAcc } from '../../plots/leveling-plot.ts';
@@ -13,7 +13,7 @@ import { levelResultsTable } from './results-view.ts';
 import { levelCsv } from './results-table.ts';
 import { tLeveling as t } from '../../i18n/messages/leveling.ts';
 import { fill, userText } from '../allan/i18n-helpers.ts';
-import { sayFailure } from '../../i18n/core-text.ts';
+import { sayFailure, sayText } from '../../i18n/core-text.ts';
 import { gravitySourceText, settingsGravitySource, type GravitySource } from './gravity-source.ts';
 
 const TRUTH = '__truth__';
@@ -25,13 +25,25 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
   const head = h('div');
   const controls = h('div', { class: 'card stack' });
   const out = h('div', { testid: 'level-results' }, h('p', { class: 'muted' }, t('computing')));
+  // The still span (docs/stillness.md): empty = the whole recording; typed, dragged on the plot
+  // or the longest still span the worker found.
+  const fromIn = h('input', { id: 'lvr-from', testid: 'level-from', inputmode: 'decimal', class: 'wide', value: params.from ?? '' });
+  const toIn = h('input', { id: 'lvr-to', testid: 'level-to', inputmode: 'decimal', class: 'wide', value: params.to ?? '' });
+  const longestRow = h('div', { class: 'row' });
+  const spanBox = h('div', { class: 'card stack', testid: 'level-span' },
+    h('h3', {}, t('spanTitle')), h('p', { class: 'muted' }, t('spanHelp')),
+    h('div', { class: 'row' },
+      h('div', { class: 'grow' }, h('label', { for: 'lvr-from' }, t('spanFrom')), fromIn),
+      h('div', { class: 'grow' }, h('label', { for: 'lvr-to' }, t('spanTo')), toIn)),
+    longestRow);
   const plotBox = h('div', { testid: 'level-plot' });
   const exportsRow = h('div', { class: 'row' });
-  root.append(head, controls, out, exportsRow, plotBox, questionsCard());
+  root.append(head, controls, spanBox, out, exportsRow, plotBox, questionsCard());
   void import('../../report/report-link.ts').then((m) => exportsRow.after(m.reportLink('leveling', id)));
   let current: LevelSessionResult | null = null;
   let plotEl: HTMLElement | null = null;
   let alive = true;
+  let setSpan: (fromS: number | null, toS: number | null) => void = () => {};
 
   void (async () => {
     const s = await getSession(ctx.db, id);
@@ -55,6 +67,13 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
     const run = () => void compute(gravity, picker);
     gravity.addEventListener('change', run);
     picker.addEventListener('change', run);
+    fromIn.addEventListener('change', run);
+    toIn.addEventListener('change', run);
+    setSpan = (a, b) => {
+      fromIn.value = a === null ? '' : String(a);
+      toIn.value = b === null ? '' : String(b);
+      run();
+    };
     replaceChildren(controls,
       h('label', { for: 'lvr-g' }, t('labelGravity')), gravity,
       h('p', { class: 'muted' }, t('defaultIs', { source: gravitySourceText(gNote) })),
@@ -66,23 +85,61 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
     if (!env.ok) return replaceChildren(plotBox, h('div', { class: 'notice error' }, sayFailure(env)));
     const done = current as LevelSessionResult | null; // set by compute() above
     const spans = done?.steps.map((st) => ({ label: st.label, startS: st.startS, endS: st.endS })) ?? [];
-    plotEl = await plotLevelingAcc(plotBox, { timeS: env.value.timeS, values: env.value.values.slice(0, 3) }, spans, levelingPlotText());
+    plotEl = await plotLevelingAcc(plotBox, { timeS: env.value.timeS, values: env.value.values.slice(0, 3) }, spans, levelingPlotText(), {
+      moving: done?.stillness.moving ?? [],
+      movedLabel: t('plotMoved'),
+      onPick: (a, b) => setSpan(round1(a), round1(b)),
+    });
   })();
+
+  /** The typed span: undefined ends for empty fields; null when a field is not a number or to ≤ from. */
+  function readSpan(): { fromS?: number; toS?: number } | null {
+    const a = fromIn.value.trim() === '' ? undefined : parseAngleInput(fromIn.value);
+    const b = toIn.value.trim() === '' ? undefined : parseAngleInput(toIn.value);
+    if (a === null || b === null) return null;
+    if (a !== undefined && b !== undefined && !(b > a)) return null;
+    return { fromS: a, toS: b };
+  }
+
+  function renderMotion(res: LevelSessionResult): HTMLElement | null {
+    const st = res.stillness;
+    const longest = st.longestStill;
+    const whole = fromIn.value || toIn.value ? h('button', { testid: 'level-span-whole', onclick: () => setSpan(null, null) }, t('spanWhole')) : null;
+    const useLongest = longest && st.moving.length
+      ? h('button', { class: 'primary', testid: 'level-use-longest', onclick: () => setSpan(Math.ceil(longest.startS * 10) / 10, Math.floor(longest.endS * 10) / 10) },
+        t('spanLongest', { from: fmt(Math.ceil(longest.startS * 10) / 10, 1), to: fmt(Math.floor(longest.endS * 10) / 10, 1) }))
+      : null;
+    replaceChildren(longestRow, useLongest, whole);
+    if (!res.motion.length) return null;
+    return h('div', { class: 'notice error', role: 'alert', testid: 'level-motion' },
+      h('strong', {}, t('motionTitle')),
+      h('ul', {}, res.motion.map((m) => h('li', {}, sayText(m)))),
+      h('p', {}, t('motionStill', { pct: fmt(st.stillFraction * 100, 0) })));
+  }
 
   async function compute(gravity: HTMLInputElement, picker: HTMLSelectElement) {
     const gMps2 = parseAngleInput(gravity.value);
     if (gMps2 === null || gMps2 < 9.7 || gMps2 > 9.9) {
       return replaceChildren(out, h('div', { class: 'notice error' }, t('gravityProblem')));
     }
+    const span = readSpan();
+    if (!span) return replaceChildren(out, h('div', { class: 'notice error', testid: 'level-span-problem' }, t('spanProblem')));
+    out.dataset.state = 'computing';
     const res = await ctx.worker.levelSession(id, {
       gravityMps2: gMps2,
       profileId: picker.value && picker.value !== TRUTH ? picker.value : undefined,
       truthProfile: picker.value === TRUTH,
+      ...span,
     });
     if (!alive) return;
-    if (!res.ok) return replaceChildren(out, h('div', { class: 'notice error', testid: 'level-error' }, sayFailure(res)));
+    if (!res.ok) {
+      out.dataset.state = 'error';
+      return replaceChildren(out, h('div', { class: 'notice error', testid: 'level-error' }, sayFailure(res)));
+    }
     current = res.value;
-    replaceChildren(out, levelResultsTable(res.value));
+    replaceChildren(out, renderMotion(res.value), levelResultsTable(res.value));
+    out.dataset.state = res.value.motion.length ? 'moved' : 'still';
+    out.dataset.from = span.fromS === undefined ? '' : String(span.fromS);
     renderExports();
   }
 
@@ -102,6 +159,8 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
     alive = false;
   };
 };
+
+const round1 = (x: number) => Math.round(x * 10) / 10;
 
 function truthGravity(truthJson: string | undefined): number | null {
   if (!truthJson) return null;
