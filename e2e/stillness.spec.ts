@@ -39,6 +39,7 @@ test('leveling a handled phone: where it moved, then a still span picked', async
   await tid(page, 'level-span-whole').click();
   await expect(results).toHaveAttribute('data-state', 'moved');
   const drag = tid(page, 'level-plot-acc').locator('.nsewdrag').first();
+  await tid(page, 'level-plot-acc').scrollIntoViewIfNeeded();
   const b = (await drag.boundingBox())!;
   const y = b.y + b.height / 2;
   await page.mouse.move(b.x + b.width * 0.6, y);
