@@ -39,18 +39,7 @@ export function analyzeTiming(timeS: Float64Array, start = 0, end = timeS.length
   const m = Math.min(n - 1, MEDIAN_SCAN);
   const dt = new Float64Array(m);
   for (let i = 0; i < m; i++) dt[i] = timeS[start + i + 1] - timeS[start + i];
-  // The mean of the intervals near the median: the median alone can sit on one mode of a
-  // bimodal jitter (9.5/10.5 ms alternating), the plain mean counts late frames and gaps.
-  const med = median(dt);
-  let sum = 0;
-  let k = 0;
-  for (let i = 0; i < m; i++) {
-    if (dt[i] > 0.5 * med && dt[i] < 1.5 * med) {
-      sum += dt[i];
-      k++;
-    }
-  }
-  let periodS = k ? sum / k : med;
+  let periodS = periodGuess(dt);
   if (!(periodS > 0)) periodS = (timeS[end - 1] - timeS[start]) / (n - 1);
   // One pass with that period, then the period from the slots it found (time spanned over
   // slots spanned outside gaps: the slot count pins it down to the jitter over the record).
@@ -66,6 +55,24 @@ export function analyzeTiming(timeS: Float64Array, start = 0, end = timeS.length
     counts: c,
     samples: n,
   };
+}
+
+/**
+ * First guess of the period from intervals: their mean near the median. The median alone can sit
+ * on one mode of a bimodal jitter (9.5/10.5 ms alternating); the plain mean counts late frames
+ * and gaps. `dt` is reordered.
+ */
+export function periodGuess(dt: Float64Array): number {
+  const med = median(dt);
+  let sum = 0;
+  let k = 0;
+  for (let i = 0; i < dt.length; i++) {
+    if (dt[i] > 0.5 * med && dt[i] < 1.5 * med) {
+      sum += dt[i];
+      k++;
+    }
+  }
+  return k ? sum / k : med;
 }
 
 function runClock(timeS: Float64Array, start: number, end: number, periodS: number, slots?: Float64Array) {
@@ -126,4 +133,48 @@ export function mergeGaps(known: Gap[], detected: Gap[]): Gap[] {
     if (!covered) out.push(d);
   }
   return out.sort((a, b) => a.startS - b.startS);
+}
+
+/** Intervals (2 s at 60 Hz) that set the live clock's period before it starts counting. */
+const LIVE_WARMUP = 120;
+
+/**
+ * The timing model while recording (the record screen's counters): the first LIVE_WARMUP
+ * intervals give the period, then every stamp goes through the same FrameClock as the saved
+ * session's analysis, so the live counts and the saved ones agree. `push` returns the
+ * timestamp gaps found (several when the warm-up is replayed).
+ */
+export class LiveTiming {
+  private clock: FrameClock | null = null;
+  private readonly warm: number[] = [];
+  private lastS = NaN;
+
+  push(tS: number): Gap[] {
+    if (this.clock) return this.step(tS);
+    this.warm.push(tS);
+    if (this.warm.length <= LIVE_WARMUP) return [];
+    const dt = new Float64Array(this.warm.length - 1);
+    for (let i = 1; i < this.warm.length; i++) dt[i - 1] = this.warm[i] - this.warm[i - 1];
+    this.clock = new FrameClock(periodGuess(dt));
+    const gaps = this.warm.flatMap((t) => this.step(t));
+    this.warm.length = 0;
+    return gaps;
+  }
+
+  /** Late or dropped frames so far (0 during the warm-up). */
+  get missedFrames(): number {
+    return this.clock?.counts.missedFrames ?? 0;
+  }
+
+  get periodS(): number {
+    return this.clock?.periodS ?? NaN;
+  }
+
+  private step(tS: number): Gap[] {
+    const clock = this.clock!;
+    const prev = this.lastS;
+    this.lastS = tS;
+    clock.push(tS);
+    return clock.lastWasGap ? [{ startS: prev, endS: tS, reason: 'timestamp' }] : [];
+  }
 }

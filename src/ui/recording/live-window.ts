@@ -1,5 +1,5 @@
 import { detectQuantization } from '../../core/recording/quantization.ts';
-import { median } from '../../core/recording/timing.ts';
+import { analyzeTiming } from '../../core/recording/timing.ts';
 import type { MotionSample } from '../../sensors/motion-sample.ts';
 
 /** The last few seconds of samples, for the live plot and live statistics (fixed memory). */
@@ -40,23 +40,14 @@ export class LiveWindow {
     return { t: take(this.t, new Float64Array(n)), ch: this.ch.map((c) => take(c, new Float32Array(n))) };
   }
 
-  /** Rate and jitter from the window's timestamps; quantization step per channel. */
+  /** Rate and jitter of the window's timestamps (the timing model, docs/timing.md); quantization step per channel. */
   stats(): { rateHz: number; jitterMs: number; quantization: (number | null)[]; distinct: number[] } {
     const { t, ch } = this.ordered();
-    const dt = new Float64Array(Math.max(0, t.length - 1));
-    for (let i = 1; i < t.length; i++) dt[i - 1] = t[i] - t[i - 1];
-    const med = median(dt);
-    let s2 = 0;
-    let k = 0;
-    for (const d of dt) {
-      if (d > 2 * med) continue;
-      s2 += (d - med) ** 2;
-      k++;
-    }
+    const timing = analyzeTiming(t);
     const q = ch.map((c) => detectQuantization(c));
     return {
-      rateHz: 1 / med,
-      jitterMs: k ? Math.sqrt(s2 / k) * 1000 : NaN,
+      rateHz: timing.sampleRateHz,
+      jitterMs: timing.jitterS * 1000,
       quantization: q.map((r) => r.step),
       distinct: q.map((r) => r.distinctValues),
     };

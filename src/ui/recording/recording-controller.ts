@@ -7,6 +7,7 @@ import { SampleChunker, type SampleBatch } from '../../sensors/chunker.ts';
 import type { MotionSample, MotionSource } from '../../sensors/motion-sample.ts';
 import type { PlatformInfo } from '../../sensors/platform.ts';
 import { CHANNEL_NAMES } from '../../core/recording/recording.ts';
+import { LiveTiming } from '../../core/recording/timing.ts';
 import { LiveWindow } from './live-window.ts';
 import { recorderChanged } from './recorder-events.ts';
 import { ScreenWakeLock } from './wake-lock.ts';
@@ -33,6 +34,8 @@ export class RecordingController {
   state: RecorderState = 'idle';
   session: SessionRecord | null = null;
   readonly live = new LiveWindow();
+  /** The timing model, live: the same late-frame and gap counts as the saved session's analysis. */
+  readonly timing = new LiveTiming();
   readonly steps: Step[] = [];
   readonly gaps: Gap[] = [];
   samples = 0;
@@ -138,6 +141,10 @@ export class RecordingController {
     if (this.hiddenSinceS !== null) {
       this.gaps.push({ startS: this.hiddenSinceS, endS: tS, reason: 'hidden' });
       this.hiddenSinceS = null;
+    }
+    // a hole past the bridge limit (docs/timing.md) is a gap, unless an event gap explains it
+    for (const g of this.timing.push(tS)) {
+      if (!this.gaps.some((k) => k.startS <= g.endS && k.endS >= g.startS)) this.gaps.push(g);
     }
     this.lastTimeS = tS;
     this.samples++;

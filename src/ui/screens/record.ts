@@ -78,7 +78,12 @@ export const recordScreen: Screen = (root, ctx, params) => {
     replaceChildren(body,
       last?.session && last.state !== 'idle'
         ? h('div', { class: `notice ${last.error ? 'error' : 'ok'}`, testid: 'record-result' },
-            last.error ?? fillNodes(t('saved'), { name: userText(last.session.name), n: String(last.samples) }), ' ',
+            last.error ?? fillNodes(t('saved'), {
+              name: userText(last.session.name),
+              n: String(last.samples),
+              gaps: h('span', { testid: 'record-saved-gaps' }, String(last.gaps.length)),
+              late: h('span', { testid: 'record-saved-late' }, String(last.timing.missedFrames)),
+            }), ' ',
             h('a', { href: `#/session/${last.session.id}`, testid: 'record-open-session' }, t('openSession')))
         : null,
       h('label', { for: 'rec-name' }, t('labelName')), name,
@@ -130,7 +135,8 @@ export const recordScreen: Screen = (root, ctx, params) => {
             samples: h('span', { testid: 'live-samples' }, String(rec.samples)),
             rate: h('span', { testid: 'live-rate' }, fmt(st.rateHz, 1)),
             jitter: fmt(st.jitterMs, 2),
-            gaps: String(rec.gaps.length),
+            gaps: h('span', { testid: 'live-gaps' }, String(rec.gaps.length)),
+            late: h('span', { testid: 'live-late' }, String(rec.timing.missedFrames)),
             lock: t(LOCK[rec.wakeLock.status]),
           })));
         const qa = st.quantization[2];

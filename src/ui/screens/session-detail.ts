@@ -54,6 +54,8 @@ export const sessionDetailScreen: Screen = (root, ctx, params) => {
         tr(t('rowGaps'), v.gaps.length
           ? v.gaps.map((g) => t('gap', { from: fmt(g.start_s, 1), to: fmt(g.end_s, 1), reason: gapReasonLabel(g.reason) })).join('; ')
           : t('none'), 'info-gaps'),
+        tr(t('rowLate'), h('span', { 'data-count': String(v.late_frames.missed) },
+          t('lateValue', { n: String(v.late_frames.missed), pct: fmt(100 * v.late_frames.fraction_of_time, 2), doubled: String(v.late_frames.doubled) })), 'info-late'),
         // step labels are the experiments' codes (they go into the CSV), shown as they are
         tr(t('rowSteps'), v.steps.length ? data(v.steps.map((st) => `${st.label} (${st.samples})`).join(', ')) : t('none')),
         tr(t('rowMeans'), data(Object.entries(v.mean).map(([k, m]) => `${k} ${fmt(m, 4)}`).join(', ')), 'info-means'),

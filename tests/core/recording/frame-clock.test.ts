@@ -99,3 +99,19 @@ describe('frame clock on the simulated browser (known truth)', () => {
     expect(s.gaps[0].reason).toBe('hidden');
   });
 });
+
+describe('live timing (the record screen) agrees with the saved analysis', () => {
+  it('same gaps and the same late-frame count as analyzeTiming on the whole record', async () => {
+    const { LiveTiming } = await import('../../../src/core/recording/timing.ts');
+    const { recording } = simulateScenario('static', {
+      preset: 'current-phone', durationS: 300, seed: 5, jitterStdS: 0.0005, timestampResolutionS: 1e-4,
+      late: { probability: 0.02, maxDelayS: 3 * T }, gaps: [{ startS: 0.2, endS: 0.6 }, { startS: 100, endS: 101 }],
+    });
+    const live = new LiveTiming();
+    const gaps = Array.from(recording.timeS).flatMap((t) => live.push(t));
+    expect(gaps).toEqual(detectTimestampGaps(recording.timeS)); // the one in the warm-up too
+    expect(gaps).toHaveLength(2);
+    expect(live.missedFrames).toBe(analyzeTiming(recording.timeS).counts.missedFrames);
+    expect(live.missedFrames).toBeGreaterThan(200);
+  });
+});

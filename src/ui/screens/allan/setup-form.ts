@@ -58,6 +58,9 @@ export async function allanSetupForm(ctx: AppContext, sessionId?: string): Promi
     if (mine !== seq) return;
     if (!res.ok) return replaceChildren(proposal, h('span', { class: 'badge bad' }, t('spanBadge')), ' ', sayFailure(res));
     const p = res.value;
+    // the span in seconds, for whoever reads the page's state (the e2e tests)
+    proposal.dataset.spanS = String(p.end_s - p.start_s);
+    proposal.dataset.recordS = String(p.record_end_s - p.record_start_s);
     from.placeholder = s1(p.start_s);
     to.placeholder = s1(p.end_s);
     replaceChildren(proposal, fill(t('proposedSpan'), {
