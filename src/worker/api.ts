@@ -3,6 +3,7 @@ import { calibrationApi } from './api-calibration.ts';
 import { levelingApi } from './api-leveling.ts';
 import { allanApi } from './api-allan.ts';
 import { driftApi } from './api-drift.ts';
+import { stillnessApi } from './api-stillness.ts';
 
 export type { ProgressFn, WorkerFailure, WorkerResult } from './result.ts';
 export type { ImportOutcome, PreparedImport } from './api-sessions.ts';
@@ -18,6 +19,7 @@ export const api = {
   ...levelingApi,
   ...allanApi,
   ...driftApi,
+  ...stillnessApi,
 };
 
 export type WorkerApi = typeof api;
