@@ -2,18 +2,12 @@ import type { Envelope } from '../../core/recording/decimate.ts';
 import { h } from '../dom.ts';
 import { tLeveling } from '../i18n/messages/leveling.ts';
 import { baseConfig, baseLayout, loadPlotly } from './plotly.ts';
+import { movedNotes, movedShapes, onTimePick, type StillnessOverlay } from './stillness-plot.ts';
+
+export type { StillnessOverlay } from './stillness-plot.ts';
 
 const AXIS_COLORS = ['#d62728', '#2ca02c', '#1f77b4'];
 const SPAN_FILL = 'rgba(255, 176, 0, 0.18)';
-const MOVED_FILL = 'rgba(214, 39, 40, 0.28)';
-
-/** Where the phone moved (stillness/detect.ts) and what to do when the student drags a span. */
-export interface StillnessOverlay {
-  moving: readonly { startS: number; endS: number }[];
-  movedLabel: string;
-  /** Called with the dragged time span (a zoom along the time axis; the force axis is fixed). */
-  onPick?: (fromS: number, toS: number) => void;
-}
 
 export interface PositionSpan {
   label: string;
@@ -68,28 +62,8 @@ export async function plotLevelingAcc(
     line: { width: 0 },
     layer: 'below' as const,
   }));
-  const moved = (overlay?.moving ?? []).map((s) => ({
-    type: 'rect' as const,
-    xref: 'x' as const,
-    yref: 'paper' as const,
-    x0: s.startS,
-    x1: s.endS,
-    y0: 0,
-    y1: 1,
-    fillcolor: MOVED_FILL,
-    line: { width: 1, color: '#a50f15' },
-    layer: 'below' as const,
-  }));
-  const movedNotes = (overlay?.moving ?? []).map((s) => ({
-    x: (s.startS + s.endS) / 2,
-    y: 0.02,
-    xref: 'x' as const,
-    yref: 'paper' as const,
-    yanchor: 'bottom' as const,
-    text: overlay!.movedLabel,
-    showarrow: false,
-    font: { size: 12, color: '#67000d' },
-  }));
+  const moved = movedShapes(overlay);
+  const movedLabels = movedNotes(overlay);
   const annotations = spans.map((s) => ({
     x: (s.startS + s.endS) / 2,
     y: 1,
@@ -109,20 +83,12 @@ export async function plotLevelingAcc(
     xaxis: { title: { text: text.timeAxis } },
     yaxis: { title: { text: text.forceAxis }, automargin: true },
     shapes: [...shapes, ...moved],
-    annotations: [...annotations, ...movedNotes],
+    annotations: [...annotations, ...movedLabels],
     ...(overlay?.onPick ? { dragmode: 'zoom' as const } : {}),
   };
   if (overlay?.onPick) layout.yaxis = { ...layout.yaxis, fixedrange: true } as typeof layout.yaxis;
   await Plotly.newPlot(div, traces as never, layout as never, baseConfig as never);
-  if (overlay?.onPick) {
-    const pick = overlay.onPick;
-    const gd = div as unknown as { on(ev: string, f: (e: Record<string, unknown> | undefined) => void): void };
-    gd.on('plotly_relayout', (e) => {
-      const a = Number(e?.['xaxis.range[0]']);
-      const b = Number(e?.['xaxis.range[1]']);
-      if (Number.isFinite(a) && Number.isFinite(b) && b > a) pick(a, b);
-    });
-  }
+  if (overlay?.onPick) onTimePick(div, overlay.onPick);
   div.dataset.moving = String(overlay?.moving.length ?? 0);
   return div;
 }

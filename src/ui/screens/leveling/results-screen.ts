@@ -2,6 +2,7 @@ import type { Screen } from '../../context.ts';
 import { fmt, h, replaceChildren } from '../../dom.ts';
 import { localGravity } from '../../gravity.ts';
 import { profilePicker } from '../../components/profile-picker.ts';
+import { stillSpanPicker } from '../../components/still-span-picker.ts';
 import { levelingPlotText, plotLevelingAcc } from '../../plots/leveling-plot.ts';
 import { plotToPng } from '../../plots/plotly.ts';
 import { safeFileName, shareOrDownload } from '../../share.ts';
@@ -29,13 +30,15 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
   // or the longest still span the worker found.
   const fromIn = h('input', { id: 'lvr-from', testid: 'level-from', inputmode: 'decimal', class: 'wide', value: params.from ?? '' });
   const toIn = h('input', { id: 'lvr-to', testid: 'level-to', inputmode: 'decimal', class: 'wide', value: params.to ?? '' });
-  const longestRow = h('div', { class: 'row' });
+  // fills the fields and re-runs (compute() is set once the session is read)
+  let run: () => void = () => {};
+  const picker = stillSpanPicker({ prefix: 'level', from: fromIn, to: toIn, onPick: () => run() });
   const spanBox = h('div', { class: 'card stack', testid: 'level-span' },
     h('h3', {}, t('spanTitle')), h('p', { class: 'muted' }, t('spanHelp')),
     h('div', { class: 'row' },
       h('div', { class: 'grow' }, h('label', { for: 'lvr-from' }, t('spanFrom')), fromIn),
       h('div', { class: 'grow' }, h('label', { for: 'lvr-to' }, t('spanTo')), toIn)),
-    longestRow);
+    picker.buttons);
   const plotBox = h('div', { testid: 'level-plot' });
   const exportsRow = h('div', { class: 'row' });
   root.append(head, controls, spanBox, out, exportsRow, plotBox, questionsCard());
@@ -43,7 +46,6 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
   let current: LevelSessionResult | null = null;
   let plotEl: HTMLElement | null = null;
   let alive = true;
-  let setSpan: (fromS: number | null, toS: number | null) => void = () => {};
 
   void (async () => {
     const s = await getSession(ctx.db, id);
@@ -59,37 +61,28 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
     const gInit = parseAngleInput(params.g ?? '') ?? truthG ?? g.gravityMps2;
     const gravity = h('input', { id: 'lvr-g', testid: 'level-results-gravity', inputmode: 'decimal', class: 'wide', value: String(+gInit.toFixed(6)) });
     const gNote: GravitySource = params.g ? { kind: 'recording' } : truthG ? { kind: 'truth' } : settingsGravitySource(ctx.settings);
-    const picker = await profilePicker(ctx, { testid: 'level-profile' });
-    picker.id = 'lvr-profile';
-    if (s.meta.extra?.truth) picker.append(h('option', { value: TRUTH }, t('truthOption')));
-    if (s.meta.extra?.truth && !params.profile) picker.value = TRUTH;
-    else if (params.profile) picker.value = params.profile;
-    const run = () => void compute(gravity, picker);
+    const profile = await profilePicker(ctx, { testid: 'level-profile' });
+    profile.id = 'lvr-profile';
+    if (s.meta.extra?.truth) profile.append(h('option', { value: TRUTH }, t('truthOption')));
+    if (s.meta.extra?.truth && !params.profile) profile.value = TRUTH;
+    else if (params.profile) profile.value = params.profile;
+    run = () => void compute(gravity, profile);
     gravity.addEventListener('change', run);
-    picker.addEventListener('change', run);
+    profile.addEventListener('change', run);
     fromIn.addEventListener('change', run);
     toIn.addEventListener('change', run);
-    setSpan = (a, b) => {
-      fromIn.value = a === null ? '' : String(a);
-      toIn.value = b === null ? '' : String(b);
-      run();
-    };
     replaceChildren(controls,
       h('label', { for: 'lvr-g' }, t('labelGravity')), gravity,
       h('p', { class: 'muted' }, t('defaultIs', { source: gravitySourceText(gNote) })),
-      h('label', { for: 'lvr-profile' }, t('profileLabel')), picker);
-    await compute(gravity, picker);
+      h('label', { for: 'lvr-profile' }, t('profileLabel')), profile);
+    await compute(gravity, profile);
     if (!alive) return;
     const env = await ctx.worker.overview(id, PLOT_BUCKETS);
     if (!alive) return;
     if (!env.ok) return replaceChildren(plotBox, h('div', { class: 'notice error' }, sayFailure(env)));
     const done = current as LevelSessionResult | null; // set by compute() above
     const spans = done?.steps.map((st) => ({ label: st.label, startS: st.startS, endS: st.endS })) ?? [];
-    plotEl = await plotLevelingAcc(plotBox, { timeS: env.value.timeS, values: env.value.values.slice(0, 3) }, spans, levelingPlotText(), {
-      moving: done?.stillness.moving ?? [],
-      movedLabel: t('plotMoved'),
-      onPick: (a, b) => setSpan(round1(a), round1(b)),
-    });
+    plotEl = await plotLevelingAcc(plotBox, { timeS: env.value.timeS, values: env.value.values.slice(0, 3) }, spans, levelingPlotText(), picker.overlay());
   })();
 
   /** The typed span: undefined ends for empty fields; null when a field is not a number or to ≤ from. */
@@ -103,13 +96,7 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
 
   function renderMotion(res: LevelSessionResult): HTMLElement | null {
     const st = res.stillness;
-    const longest = st.longestStill;
-    const whole = fromIn.value || toIn.value ? h('button', { testid: 'level-span-whole', onclick: () => setSpan(null, null) }, t('spanWhole')) : null;
-    const useLongest = longest && st.moving.length
-      ? h('button', { class: 'primary', testid: 'level-use-longest', onclick: () => setSpan(Math.ceil(longest.startS * 10) / 10, Math.floor(longest.endS * 10) / 10) },
-        t('spanLongest', { from: fmt(Math.ceil(longest.startS * 10) / 10, 1), to: fmt(Math.floor(longest.endS * 10) / 10, 1) }))
-      : null;
-    replaceChildren(longestRow, useLongest, whole);
+    picker.show(st);
     if (!res.motion.length) return null;
     return h('div', { class: 'notice error', role: 'alert', testid: 'level-motion' },
       h('strong', {}, t('motionTitle')),
@@ -117,7 +104,7 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
       h('p', {}, t('motionStill', { pct: fmt(st.stillFraction * 100, 0) })));
   }
 
-  async function compute(gravity: HTMLInputElement, picker: HTMLSelectElement) {
+  async function compute(gravity: HTMLInputElement, profile: HTMLSelectElement) {
     const gMps2 = parseAngleInput(gravity.value);
     if (gMps2 === null || gMps2 < 9.7 || gMps2 > 9.9) {
       return replaceChildren(out, h('div', { class: 'notice error' }, t('gravityProblem')));
@@ -127,8 +114,8 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
     out.dataset.state = 'computing';
     const res = await ctx.worker.levelSession(id, {
       gravityMps2: gMps2,
-      profileId: picker.value && picker.value !== TRUTH ? picker.value : undefined,
-      truthProfile: picker.value === TRUTH,
+      profileId: profile.value && profile.value !== TRUTH ? profile.value : undefined,
+      truthProfile: profile.value === TRUTH,
       ...span,
     });
     if (!alive) return;
@@ -159,8 +146,6 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
     alive = false;
   };
 };
-
-const round1 = (x: number) => Math.round(x * 10) / 10;
 
 function truthGravity(truthJson: string | undefined): number | null {
   if (!truthJson) return null;
