@@ -55,7 +55,11 @@ export function renderResults(root: HTMLElement, x: ResultsInput): void {
 function summary(res: DriftSessionResult): HTMLElement {
   const i = res.raw.initial;
   const stops = [res.raw.stopped, res.compensated?.stopped].filter(Boolean).map((s) => sayText(s!.message));
-  return h('div', { class: 'card', testid: 'drift-summary' },
+  // the integrated span and whether the phone moved in it, for whoever reads the page's state (e2e)
+  return h('div', {
+    class: 'card', testid: 'drift-summary', 'data-state': res.raw.moving.length ? 'moved' : 'still',
+    'data-start-s': String(res.raw.start_time_s), 'data-duration-s': String(res.raw.duration_s),
+  },
     h('p', {}, t('summaryIntegrated', {
       done: fmtDuration(res.raw.duration_s), total: fmtDuration(res.sessionDurationS), samples: res.raw.samples, dt: fmt(res.raw.typical_dt_s * 1000, 1),
     })),

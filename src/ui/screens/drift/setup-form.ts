@@ -3,6 +3,7 @@ import type { AppContext } from '../../context.ts';
 import { fmt, h, replaceChildren } from '../../dom.ts';
 import { profilePicker } from '../../components/profile-picker.ts';
 import { sessionPicker } from '../../components/session-picker.ts';
+import { stillSpanPicker } from '../../components/still-span-picker.ts';
 import type { SessionRecord } from '../../../storage/schema.ts';
 import type { DriftProfileChoice, DriftRequest } from '../../../worker/api-drift.ts';
 import { tDrift as t } from '../../i18n/messages/drift.ts';
@@ -96,6 +97,13 @@ export async function driftSetupForm(ctx: AppContext, selectedId?: string): Prom
   // A still span of the session (docs/stillness.md): the drift test assumes zero motion.
   const fromS = numberField('drift-from', t('spanFrom'), '');
   const toS = numberField('drift-to', t('spanTo'), '');
+  // where the phone moved, shaded on a compact plot of the session; a drag or a button fills From/To
+  const still = stillSpanPicker({ prefix: 'drift', from: fromS.input, to: toS.input, onPick: () => {} });
+  picked.el.addEventListener('change', () => {
+    fromS.input.value = toS.input.value = ''; // another session's seconds
+    void still.load(ctx, picked.el.value);
+  });
+  void still.load(ctx, picked.el.value);
 
   const el = h('div', { class: 'card stack', testid: 'drift-setup' },
     h('label', { for: 'drift-session-select' }, t('sessionLabel')), picked.el,
@@ -106,7 +114,9 @@ export async function driftSetupForm(ctx: AppContext, selectedId?: string): Prom
     h('label', { for: 'drift-hold', class: 'drift-check' }, hold, h('span', {}, t('holdHeight'))),
     duration.el,
     h('p', { class: 'muted' }, t('spanHelp')),
-    h('div', { class: 'row' }, fromS.el, toS.el));
+    h('div', { class: 'row' }, fromS.el, toS.el),
+    still.buttons,
+    still.plotBox);
   picked.el.id = 'drift-session-select';
   profile.id = 'drift-profile-select';
 
