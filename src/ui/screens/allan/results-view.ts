@@ -1,5 +1,7 @@
 import type { AllanSessionResult } from '../../../worker/api-allan.ts';
 import { h, replaceChildren } from '../../dom.ts';
+import { sayText } from '../../i18n/core-text.ts';
+import type { CoreText } from '../../../core/text.ts';
 import { allanPlotText, plotAllan } from '../../plots/allan-plot.ts';
 import { plotToPng } from '../../plots/plotly.ts';
 import { safeFileName, shareOrDownload } from '../../share.ts';
@@ -58,8 +60,11 @@ export function renderAllanResults(box: HTMLElement, input: AllanResultsInput): 
       await shareOrDownload(await plotToPng(plotEl), safeFileName(`${base} ${sensor}`, 'png'));
     } }, t('exportPlot')));
 
+  const moved = motionNotice(r.notes);
+  box.dataset.state = moved ? 'moved' : 'still';
   replaceChildren(box,
     h('h3', { testid: 'allan-results-title' }, fill(t('resultsTitle'), { name: userText(value.sessionName) })),
+    moved,
     predictionVerdict(input),
     h('div', { class: 'row allan-toggle', role: 'group', 'aria-label': t('sensorGroup') }, toggles),
     plotBox,
@@ -72,6 +77,18 @@ export function renderAllanResults(box: HTMLElement, input: AllanResultsInput): 
     readingsCard(),
     questionsCard(r));
   void show(sensor);
+}
+
+/**
+ * The analysed span contains motion (the core's stillness note, stillness/checks.ts): said first
+ * and loudly, as the drift and leveling screens do; the note itself stays in the notes.
+ */
+function motionNotice(notes: readonly CoreText[]): HTMLElement | null {
+  const note = notes.find((n) => n.code === 'stillness.allanMoved');
+  const where = note?.params.moved;
+  if (!note || typeof where !== 'object') return null;
+  return h('div', { class: 'notice error', role: 'alert', testid: 'allan-motion' },
+    h('strong', {}, t('motionTitle')), ' ', sayText(where), '. ', t('motionPick'));
 }
 
 /** The student's prediction beside what the analysis identified at short τ, per sensor. */

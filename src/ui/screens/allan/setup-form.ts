@@ -6,6 +6,7 @@ import { fmtDuration, h, replaceChildren } from '../../dom.ts';
 import { recordTarget } from '../../recording/record-target.ts';
 import { profilePicker } from '../../components/profile-picker.ts';
 import { sessionPicker } from '../../components/session-picker.ts';
+import { stillSpanPicker } from '../../components/still-span-picker.ts';
 import { formatNumber } from '../../i18n/i18n.ts';
 import { tAllan as t, type AllanKey } from '../../i18n/messages/allan.ts';
 import { fill, userText } from './i18n-helpers.ts';
@@ -33,7 +34,10 @@ export async function allanSetupForm(ctx: AppContext, sessionId?: string): Promi
   const proposal = h('p', { class: 'muted', testid: 'allan-span-proposal', role: 'status' });
   const from = h('input', { id: 'allan-from', testid: 'allan-from', inputmode: 'decimal', class: 'wide', placeholder: t('fromPlaceholder') });
   const to = h('input', { id: 'allan-to', testid: 'allan-to', inputmode: 'decimal', class: 'wide', placeholder: t('toPlaceholder') });
-  const { el: picker, sessions } = await sessionPicker(ctx, { preferKinds: ['allan'], selectedId: sessionId, testid: 'allan-session', onChange: () => void propose(true) });
+  const { el: picker, sessions } = await sessionPicker(ctx, { preferKinds: ['allan'], selectedId: sessionId, testid: 'allan-session', onChange: () => {
+    void propose(true);
+    void still.load(ctx, picker.value);
+  } });
   if (!sessions.length) return null;
   const grid = h('select', { id: 'allan-grid', class: 'wide', testid: 'allan-grid' }, GRIDS.map(([v, l]) => h('option', { value: v }, t(l))));
   const estimator = h('select', { id: 'allan-estimator', class: 'wide', testid: 'allan-estimator' },
@@ -82,6 +86,9 @@ export async function allanSetupForm(ctx: AppContext, sessionId?: string): Promi
   from.addEventListener('change', () => void propose(false));
   to.addEventListener('change', () => void propose(false));
   void propose(false);
+  // where the phone moved, shaded on a compact plot of the session; a drag or a button fills From/To
+  const still = stillSpanPicker({ prefix: 'allan', from, to, onPick: () => void propose(false) });
+  void still.load(ctx, picker.value);
 
   const el = h('div', { class: 'card stack', testid: 'allan-setup' },
     h('label', { for: 'allan-session' }, t('sessionLabel')), picker,
@@ -89,6 +96,9 @@ export async function allanSetupForm(ctx: AppContext, sessionId?: string): Promi
       h('div', { class: 'grow' }, h('label', { for: 'allan-from' }, t('fromLabel')), from),
       h('div', { class: 'grow' }, h('label', { for: 'allan-to' }, t('toLabel')), to)),
     proposal,
+    still.buttons,
+    h('p', { class: 'muted' }, t('stillHelp')),
+    still.plotBox,
     h('label', { for: 'allan-grid' }, t('gridLabel')), grid,
     h('label', { for: 'allan-estimator' }, t('estimatorLabel')), estimator,
     h('p', { class: 'muted' }, t('tauNote')),
