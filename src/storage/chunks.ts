@@ -1,5 +1,6 @@
 import type { Column, Recording, Vec3Columns } from '../core/recording/recording.ts';
-import type { ChunkRecord } from './schema.ts';
+import type { SensorStream } from '../core/recording/recording.ts';
+import type { ChunkRecord, StreamChunkRecord } from './schema.ts';
 
 /** Longest time span of one chunk: keeps Float32 offsets at 0.1 µs resolution. */
 export const CHUNK_SPAN_S = 1;
@@ -59,4 +60,38 @@ export function unpackChunks(chunks: ChunkRecord[]): { timeS: Float64Array; acc:
     at += n;
   }
   return { timeS, acc: [cols[0], cols[1], cols[2]], gyro: [cols[3], cols[4], cols[5]] };
+}
+
+/** One sensor's own stream in chunks of at most CHUNK_SPAN_S (Float64 base + Float32 offsets). */
+export function chunkStream(sessionId: string, sensor: 'acc' | 'gyro', stream: SensorStream): StreamChunkRecord[] {
+  const t = stream.timeS;
+  const out: StreamChunkRecord[] = [];
+  let start = 0;
+  for (let i = 1; i <= t.length; i++) {
+    if (i === t.length || t[i] - t[start] >= CHUNK_SPAN_S) {
+      const n = i - start;
+      const dtS = new Float32Array(n);
+      const values = new Float32Array(3 * n);
+      for (let k = 0; k < n; k++) dtS[k] = t[start + k] - t[start];
+      for (let c = 0; c < 3; c++) for (let k = 0; k < n; k++) values[c * n + k] = stream.values[c][start + k];
+      out.push({ sessionId, sensor, seq: out.length, t0S: t[start], dtS, values });
+      start = i;
+    }
+  }
+  return out;
+}
+
+/** Stream chunks (in seq order) back into a SensorStream. */
+export function unpackStream(chunks: StreamChunkRecord[]): SensorStream {
+  const total = chunks.reduce((s, c) => s + c.dtS.length, 0);
+  const timeS = new Float64Array(total);
+  const cols = [new Float32Array(total), new Float32Array(total), new Float32Array(total)];
+  let at = 0;
+  for (const c of chunks) {
+    const n = c.dtS.length;
+    for (let i = 0; i < n; i++) timeS[at + i] = c.t0S + c.dtS[i];
+    for (let k = 0; k < 3; k++) cols[k].set(c.values.subarray(k * n, (k + 1) * n), at);
+    at += n;
+  }
+  return { timeS, values: [cols[0], cols[1], cols[2]] };
 }

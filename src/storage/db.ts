@@ -14,12 +14,16 @@ export function labDb(name = DB_NAME): Promise<LabDatabase> {
 
 export function openLabDb(name: string): Promise<LabDatabase> {
   return openDB<LabDB>(name, DB_VERSION, {
-    upgrade(db) {
-      const sessions = db.createObjectStore('sessions', { keyPath: 'id' });
-      sessions.createIndex('by-created', 'createdEpochMs');
-      db.createObjectStore('chunks', { keyPath: ['sessionId', 'seq'] });
-      db.createObjectStore('profiles', { keyPath: 'id' });
-      db.createObjectStore('settings');
+    // Each version adds to what the one before made; data already stored is never rewritten.
+    upgrade(db, oldVersion) {
+      if (oldVersion < 1) {
+        const sessions = db.createObjectStore('sessions', { keyPath: 'id' });
+        sessions.createIndex('by-created', 'createdEpochMs');
+        db.createObjectStore('chunks', { keyPath: ['sessionId', 'seq'] });
+        db.createObjectStore('profiles', { keyPath: 'id' });
+        db.createObjectStore('settings');
+      }
+      if (oldVersion < 2) db.createObjectStore('streams', { keyPath: ['sessionId', 'sensor', 'seq'] });
     },
     blocking() {
       // another tab wants a newer version: let it

@@ -43,6 +43,20 @@ export interface ChunkRecord {
   values: Float32Array;
 }
 
+/**
+ * About one second of one sensor's own samples (`Recording.native`: imports whose sensors keep
+ * their own clocks), laid out like ChunkRecord with three channels: 16 bytes per sample.
+ */
+export interface StreamChunkRecord {
+  sessionId: string;
+  sensor: 'acc' | 'gyro';
+  seq: number;
+  t0S: number;
+  dtS: Float32Array;
+  /** Column-major x, y, z. */
+  values: Float32Array;
+}
+
 export interface StoredProfile {
   id: string;
   name: string;
@@ -55,9 +69,12 @@ export interface StoredProfile {
 export interface LabDB extends DBSchema {
   sessions: { key: string; value: SessionRecord; indexes: { 'by-created': number } };
   chunks: { key: [string, number]; value: ChunkRecord };
+  /** Since version 2. */
+  streams: { key: [string, string, number]; value: StreamChunkRecord };
   profiles: { key: string; value: StoredProfile };
   settings: { key: string; value: unknown };
 }
 
 export const DB_NAME = 'inertial-lab';
-export const DB_VERSION = 1;
+/** 1: sessions, chunks, profiles, settings. 2: + streams (each sensor on its own clock). */
+export const DB_VERSION = 2;

@@ -1,5 +1,5 @@
 import type { Recording, Step, Gap } from '../core/recording/recording.ts';
-import { chunkBytes, chunkRecording, unpackChunks } from './chunks.ts';
+import { chunkBytes, chunkRecording, chunkStream, unpackChunks, unpackStream } from './chunks.ts';
 import type { LabDatabase } from './db.ts';
 import type { ChunkRecord, ExperimentKind, SessionRecord } from './schema.ts';
 
@@ -112,11 +112,15 @@ export async function saveRecordingAsSession(
   s.quantization = init.quantization;
   const chunks = chunkRecording(id, rec);
   for (const c of chunks) addChunkTotals(s, c);
-  const tx = db.transaction(['sessions', 'chunks'], 'readwrite', { durability: 'strict' });
+  const streams = rec.native ? [...chunkStream(id, 'acc', rec.native.acc), ...chunkStream(id, 'gyro', rec.native.gyro)] : [];
+  for (const c of streams) s.bytes += c.dtS.byteLength + c.values.byteLength;
+  const tx = db.transaction(['sessions', 'chunks', 'streams'], 'readwrite', { durability: 'strict' });
   try {
     const writes: Promise<unknown>[] = [tx.objectStore('sessions').put(s)];
     const store = tx.objectStore('chunks');
     for (const c of chunks) writes.push(store.put(c));
+    const streamStore = tx.objectStore('streams');
+    for (const c of streams) writes.push(streamStore.put(c));
     await Promise.all([...writes, tx.done]);
   } catch (e) {
     // A synchronous DataCloneError or a QuotaExceededError: undo every write of this import.
@@ -156,9 +160,10 @@ export async function updateSession(
 }
 
 export async function deleteSession(db: LabDatabase, id: string): Promise<void> {
-  const tx = db.transaction(['sessions', 'chunks'], 'readwrite');
+  const tx = db.transaction(['sessions', 'chunks', 'streams'], 'readwrite');
   await Promise.all([
     tx.objectStore('chunks').delete(IDBKeyRange.bound([id, 0], [id, Infinity])),
+    tx.objectStore('streams').delete(IDBKeyRange.bound([id, '', 0], [id, '\uffff', Infinity])),
     tx.objectStore('sessions').delete(id),
     tx.done,
   ]);
@@ -174,7 +179,14 @@ export async function readRecording(db: LabDatabase, id: string): Promise<Record
   const s = await getSession(db, id);
   if (!s) throw new Error(`readRecording: no session ${id}`);
   const { timeS, acc, gyro } = unpackChunks(await readChunks(db, id));
-  return { timeS, accMps2: acc, gyroDps: gyro, steps: s.steps, gaps: s.gaps, meta: { ...s.meta, name: s.name } };
+  const rec: Recording = { timeS, accMps2: acc, gyroDps: gyro, steps: s.steps, gaps: s.gaps, meta: { ...s.meta, name: s.name } };
+  if (s.meta.extra?.native_streams) {
+    const stream = async (sensor: 'acc' | 'gyro') =>
+      unpackStream(await db.getAll('streams', IDBKeyRange.bound([id, sensor, 0], [id, sensor, Infinity])));
+    const [accOwn, gyroOwn] = await Promise.all([stream('acc'), stream('gyro')]);
+    if (accOwn.timeS.length && gyroOwn.timeS.length) rec.native = { acc: accOwn, gyro: gyroOwn };
+  }
+  return rec;
 }
 
 /**

@@ -64,7 +64,8 @@ export function renderAllanText(r: AllanResult): string {
   const lines = [
     `span          ${s.start_s.toFixed(2)}–${s.end_s.toFixed(2)} s (${s.samples} samples, ${(s.duration_s / 3600).toFixed(2)} h): ${s.reason.text}`,
     `rate          ${r.sample_rate_hz.toFixed(3)} Hz, ${s.timing} (jitter ${s.jitter_ms.toFixed(3)} ms), ${r.estimator} ADEV`,
-    ...r.notes.slice(2).map((n) => `note          ${n.text}`),
+    ...Object.entries(r.clocks ?? {}).map(([sensor, c]) => `${(sensor + ' clock').padEnd(14)}${c.sample_rate_hz.toFixed(3)} Hz, ${c.samples} samples, ${c.timing}`),
+    ...r.notes.slice(1).map((n) => `note          ${n.text}`),
   ];
   for (const name of AXIS_NAMES) {
     const a = r.axes[name];

@@ -20,6 +20,8 @@ export const infoCommand: CliCommand = {
       `samples       ${r.samples}`,
       `duration      ${r.duration_s.toFixed(3)} s`,
       `rate          ${r.sample_rate_hz.toFixed(2)} Hz (jitter ${r.jitter_ms.toFixed(2)} ms)`,
+      `late frames   ${r.late_frames.missed} late or dropped (${(100 * r.late_frames.fraction_of_time).toFixed(2)} % of the time, bridged for the analyses), ${r.late_frames.doubled} doubled`,
+      ...Object.entries(r.own_clocks ?? {}).map(([sensor, c]) => `${(sensor + ' clock').padEnd(14)}${c.samples} samples at ${c.sample_rate_hz.toFixed(2)} Hz on its own timestamps`),
       `gaps          ${r.gaps.length ? r.gaps.map((g) => `${g.start_s.toFixed(2)}–${g.end_s.toFixed(2)} s (${g.reason})`).join(', ') : 'none'}`,
       'channel       mean          quantization step',
       ...Object.keys(r.mean).map(

@@ -1,6 +1,6 @@
 import type { CoreText } from '../text.ts';
 import { ALLAN_TEXTS as T } from './texts.ts';
-import { compensateRecording } from '../calibration/compensate.ts';
+import { compensateColumns, compensateRecording } from '../calibration/compensate.ts';
 import type { CalibrationProfile } from '../calibration/profile.ts';
 import { DataError } from '../errors.ts';
 import { detectQuantization } from '../recording/quantization.ts';
@@ -10,7 +10,7 @@ import { allanConfidence, type ConfidenceMethod } from './confidence.ts';
 import { identifyNoise, type Coefficients } from './noise-id.ts';
 import type { RateUnit } from './noise-terms.ts';
 import { recordLengthForFloor, type FloorRecordLength } from './record-length.ts';
-import { chooseSpan, uniformSeries } from './span.ts';
+import { chooseSpan, chooseSpanOf, uniformSeries, type UniformSeries } from './span.ts';
 import { tauGrid, type AllanEstimator, type TauSpec } from './tau-grid.ts';
 import { allanMotionNotes } from '../stillness/checks.ts';
 
@@ -79,6 +79,8 @@ export interface AllanResult {
     jitter_ms: number;
     gaps_in_record: number;
   };
+  /** Each sensor's own clock, when the recording keeps them apart (imports; `Recording.native`). */
+  clocks?: Partial<Record<'acc' | 'gyro', AllanClock>>;
   calibration: string | null;
   axes: Record<AxisName, AllanAxis>;
   notes: CoreText[];
@@ -114,47 +116,129 @@ export function analyzeAllan(
     throw new DataError({ text: T('spanTooShort', { n: n0 }) });
   }
   let part = viewRecording(rec, span.start, span.end);
-  const rawColumns = channelColumns(part);
-  if (options.calibration) part = compensateRecording(part, options.calibration);
-  const series = uniformSeries(part.timeS, channelColumns(part));
-  const n = series.columns[0].length;
-  const grid = tauGrid(n, series.tau0S, taus, estimator);
-  if (grid.m.length === 0) throw new DataError({ text: T('noTauFits', { n }), field: 'taus' });
-  const notes = [span.reason, series.note, ...grid.notes];
-  if (options.calibration) notes.push(T('compensatedWith', { name: options.calibration.name ?? T('unnamedProfile') }));
-  notes.push(...allanMotionNotes(rec, part.timeS[0], part.timeS[part.timeS.length - 1])); // issue 14: stillness
-  const scratch = new Float64Array(n + 1);
-  const axes = {} as Record<AxisName, AllanAxis>;
+  const t = part.timeS;
+  const fromS = t[0];
+  const toS = t[t.length - 1];
+  const notes: CoreText[] = [span.reason];
   const wanted = options.axes ?? AXIS_NAMES;
+  // One series for all six axes, or (imports with each sensor on its own clock) one per sensor
+  const groups: SensorSeries[] = [];
+  if (rec.native) {
+    for (const sensor of ['acc', 'gyro'] as const) {
+      if (!wanted.some((a) => a.startsWith(sensor))) continue;
+      groups.push(ownClockSeries(rec, sensor, fromS, toS, options.calibration, taus, estimator));
+    }
+    const [acc, gyro] = [groups.find((g) => g.sensor === 'acc'), groups.find((g) => g.sensor === 'gyro')];
+    notes.push(T('ownClocks', { acc: acc ? (1 / acc.series.tau0S).toFixed(3) : '—', gyro: gyro ? (1 / gyro.series.tau0S).toFixed(3) : '—' }));
+  } else {
+    const rawColumns = channelColumns(part);
+    if (options.calibration) part = compensateRecording(part, options.calibration);
+    const series = uniformSeries(part.timeS, channelColumns(part));
+    groups.push({ sensor: 'both', series, raw: rawColumns, grid: gridOf(series, taus, estimator), offset: 0, startS: fromS, endS: toS });
+  }
+  for (const g of groups) {
+    const note = g.sensor === 'both' ? g.series.note : T('sensorNote', { sensor: T(g.sensor === 'acc' ? 'sensorAcc' : 'sensorGyro'), note: g.series.note });
+    notes.push(note, ...g.grid.notes);
+  }
+  if (options.calibration) notes.push(T('compensatedWith', { name: options.calibration.name ?? T('unnamedProfile') }));
+  notes.push(...allanMotionNotes(rec, fromS, toS)); // issue 14: stillness
+  const axes = {} as Record<AxisName, AllanAxis>;
   wanted.forEach((name, k) => {
     const c = AXIS_NAMES.indexOf(name);
+    const g = groups.find((x) => x.sensor === 'both' || x.sensor === (c < 3 ? 'acc' : 'gyro'))!;
     const onPoint = (f: number) => {
       if (isCancelled?.()) throw new AllanCancelled();
       onProgress?.((k + f) / wanted.length);
     };
-    axes[name] = analyzeAxis(series.columns[c], rawColumns[c], series.tau0S, grid.m, estimator, c < 3 ? 'm/s^2' : 'deg/s', scratch, onPoint);
+    const col = c - g.offset;
+    axes[name] = analyzeAxis(g.series.columns[col], g.raw[col], g.series.tau0S, g.grid.m, estimator, c < 3 ? 'm/s^2' : 'deg/s', g.scratch ??= new Float64Array(g.series.columns[0].length + 1), onPoint);
   });
-  const t = part.timeS;
+  const main = groups[0];
+  const n = main.series.columns[0].length;
   return {
-    sample_rate_hz: 1 / series.tau0S,
-    duration_s: n * series.tau0S,
+    sample_rate_hz: 1 / main.series.tau0S,
+    duration_s: n * main.series.tau0S,
     estimator,
     taus,
     span: {
-      start_s: t[0],
-      end_s: t[t.length - 1],
-      duration_s: t[t.length - 1] - t[0],
+      start_s: main.startS,
+      end_s: main.endS,
+      duration_s: main.endS - main.startS,
       samples: n,
       reason: span.reason,
-      timing: series.timing,
-      jitter_ms: series.jitterS * 1000,
-      missed_frames: series.missedFrames,
-      doubled_frames: series.doubledFrames,
+      timing: main.series.timing,
+      jitter_ms: main.series.jitterS * 1000,
+      missed_frames: main.series.missedFrames,
+      doubled_frames: main.series.doubledFrames,
       gaps_in_record: span.gaps.length,
     },
+    ...(rec.native ? { clocks: Object.fromEntries(groups.map((g) => [g.sensor, clockOf(g)])) } : {}),
     calibration: options.calibration ? (options.calibration.name ?? 'calibration profile') : null,
     axes,
     notes,
+  };
+}
+
+/** A uniform series for some axes: all six ('both', offset 0) or one sensor's three. */
+interface SensorSeries {
+  sensor: 'both' | 'acc' | 'gyro';
+  series: UniformSeries;
+  raw: Column[];
+  grid: { m: number[]; notes: CoreText[] };
+  /** Index of the series' first column among the six axes. */
+  offset: number;
+  startS: number;
+  endS: number;
+  scratch?: Float64Array;
+}
+
+function gridOf(series: UniformSeries, taus: TauSpec, estimator: AllanEstimator) {
+  const n = series.columns[0].length;
+  const grid = tauGrid(n, series.tau0S, taus, estimator);
+  if (grid.m.length === 0) throw new DataError({ text: T('noTauFits', { n }), field: 'taus' });
+  return grid;
+}
+
+/**
+ * One sensor's own samples within [fromS, toS] (the span chosen on the merged timeline), its
+ * longest gap-free part, compensated with that sensor's part of the profile, on its own clock.
+ */
+function ownClockSeries(
+  rec: Recording, sensor: 'acc' | 'gyro', fromS: number, toS: number,
+  calibration: CalibrationProfile | undefined, taus: TauSpec, estimator: AllanEstimator,
+): SensorSeries {
+  const stream = rec.native![sensor];
+  const own = chooseSpanOf(stream.timeS, rec.gaps, fromS, toS);
+  if (own.end - own.start < 5) throw new DataError({ text: T('spanTooShort', { n: own.end - own.start }) });
+  const timeS = stream.timeS.subarray(own.start, own.end);
+  const raw = stream.values.map((c) => c.subarray(own.start, own.end) as Column);
+  const cols = calibration ? compensateColumns(raw as Vec3Columns, sensor === 'acc' ? calibration.accel : calibration.gyro) : raw;
+  const series = uniformSeries(timeS, cols);
+  return { sensor, series, raw, grid: gridOf(series, taus, estimator), offset: sensor === 'acc' ? 0 : 3, startS: timeS[0], endS: timeS[timeS.length - 1] };
+}
+
+/** What one sensor's own clock gave the analysis (imports with `Recording.native`). */
+export interface AllanClock {
+  sample_rate_hz: number;
+  samples: number;
+  start_s: number;
+  end_s: number;
+  timing: UniformSeries['timing'];
+  jitter_ms: number;
+  missed_frames: number;
+  doubled_frames: number;
+}
+
+function clockOf(g: SensorSeries): AllanClock {
+  return {
+    sample_rate_hz: 1 / g.series.tau0S,
+    samples: g.series.columns[0].length,
+    start_s: g.startS,
+    end_s: g.endS,
+    timing: g.series.timing,
+    jitter_ms: g.series.jitterS * 1000,
+    missed_frames: g.series.missedFrames,
+    doubled_frames: g.series.doubledFrames,
   };
 }
 
@@ -166,7 +250,8 @@ export function mergeAllanResults(parts: AllanResult[]): AllanResult {
     const from = parts.find((p) => p.axes[name]);
     if (from) axes[name] = from.axes[name];
   }
-  return { ...parts[0], axes };
+  const clocks = Object.assign({}, ...parts.map((p) => p.clocks ?? {})) as AllanResult['clocks'];
+  return { ...parts[0], axes, ...(parts[0].clocks ? { clocks } : {}) };
 }
 
 function analyzeAxis(

@@ -20,8 +20,12 @@ export interface SpanChoice {
  * given; picks the longest. Gaps are never bridged.
  */
 export function chooseSpan(rec: Recording, fromS?: number, toS?: number): SpanChoice {
-  const t = rec.timeS;
-  const gaps = mergeGaps(rec.gaps, detectTimestampGaps(t));
+  return chooseSpanOf(rec.timeS, rec.gaps, fromS, toS);
+}
+
+/** chooseSpan for any stream: its timestamps and the gaps known from events. */
+export function chooseSpanOf(t: Float64Array, knownGaps: Gap[], fromS?: number, toS?: number): SpanChoice {
+  const gaps = mergeGaps(knownGaps, detectTimestampGaps(t));
   const requested = fromS !== undefined || toS !== undefined;
   const [a, b] = indexRange(t, fromS ?? -Infinity, toS ?? Infinity);
   if (b - a < 1) {

@@ -1,7 +1,7 @@
 import { DataError } from '../errors.ts';
-import type { Gap, Recording, RecordingMeta, SourceFormat } from '../recording/recording.ts';
+import type { Gap, Recording, RecordingMeta, SensorStream, SourceFormat } from '../recording/recording.ts';
 import type { SourceUnit } from './columns.ts';
-import { medianInterval, type MergeResult } from './merge.ts';
+import { medianInterval, type MergeResult, type TimedVec3 } from './merge.ts';
 import { IMPORT_TEXTS as T } from './texts.ts';
 
 /** Wire names of the import formats (`detectFormat`, meta.extra.import_format). */
@@ -34,6 +34,10 @@ export interface AssembleInput {
   gyroScale: number;
   /** Seconds since the source's zero for each merged sample (merged.time converted exactly). */
   timeS: Float64Array;
+  /** The two streams as read (source time unit, source values) and the time conversion. */
+  raw: { acc: TimedVec3; gyro: TimedVec3 };
+  /** Source time → seconds since the source's zero (the conversion that made `timeS`). */
+  sourceToS: (t: number) => number;
   /** Gaps in the same (source-zero) seconds as `timeS`. */
   gaps: Gap[];
   /** Epoch ms of the source's zero, when known. */
@@ -76,6 +80,11 @@ export function assembleRecording(a: AssembleInput): Recording {
     time_offset_s: String(t0),
     ...a.extra,
   };
+  // each sensor on its own clock when the gyro had to be resampled (issue 14): for the Allan test
+  const native = m.interpolated
+    ? { acc: ownStream(a.raw.acc, a.accScale, a.sourceToS, t0), gyro: ownStream(a.raw.gyro, a.gyroScale, a.sourceToS, t0) }
+    : undefined;
+  if (native) extra.native_streams = 'acc gyro';
   const g = meanMagnitude(m.acc);
   if (!(g > 7 && g < 12.5)) {
     // English in meta (it is saved and exported with the recording); describeImport gives the CoreText
@@ -93,7 +102,21 @@ export function assembleRecording(a: AssembleInput): Recording {
       ...(a.zeroEpochMs !== undefined ? { startEpochMs: a.zeroEpochMs + t0 * 1000 } : {}),
       extra,
     },
+    ...(native ? { native } : {}),
   };
+}
+
+/** A stream on its own clock, scaled into the recording's units and rebased like its time. */
+function ownStream(v: TimedVec3, scale: number, toS: (t: number) => number, t0: number): SensorStream {
+  const n = v.time.length;
+  const timeS = new Float64Array(n);
+  for (let i = 0; i < n; i++) timeS[i] = toS(v.time[i]) - t0;
+  const scaled = (c: Float64Array) => {
+    const out = new Float64Array(n);
+    for (let i = 0; i < n; i++) out[i] = c[i] * scale;
+    return out;
+  };
+  return { timeS, values: [scaled(v.x), scaled(v.y), scaled(v.z)] };
 }
 
 function streamExtra(role: 'acc' | 'gyro', s: StreamInfo): Record<string, string> {

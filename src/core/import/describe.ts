@@ -1,5 +1,5 @@
 import { durationS, type Recording } from '../recording/recording.ts';
-import { timingStats } from '../recording/timing.ts';
+import { analyzeTiming } from '../recording/timing.ts';
 import type { CoreText } from '../text.ts';
 import { MERGE_METHOD } from './assemble.ts';
 import { IMPORT_TEXTS as T } from './texts.ts';
@@ -81,7 +81,7 @@ export function describeImport(rec: Recording): ImportDescription {
     streams,
     samples: rec.timeS.length,
     durationS: durationS(rec),
-    sampleRateHz: timingStats(rec.timeS).sampleRateHz,
+    sampleRateHz: analyzeTiming(rec.timeS).sampleRateHz,
     startEpochMs: rec.meta.startEpochMs,
     conventions: {
       accSignFlipped: rec.meta.accSignFlipped === true,

@@ -31,6 +31,8 @@ export interface MergeResult {
   /** Accelerometer samples dropped because the gyro has a gap around them (never bridged). */
   droppedInGyroGaps: number;
   maxBridge: number;
+  /** True when some kept accelerometer time is not a gyro time: the gyro was resampled. */
+  interpolated: boolean;
 }
 
 /**
@@ -59,6 +61,7 @@ export function mergeOntoAccTimes(acc: TimedVec3, gyro: TimedVec3, opts: MergeOp
   let before = 0;
   let after = 0;
   let inGaps = 0;
+  let interpolated = false;
   let k = 0;
   let j = 0;
   const first = ng ? tg[0] : Infinity;
@@ -81,6 +84,7 @@ export function mergeOntoAccTimes(acc: TimedVec3, gyro: TimedVec3, opts: MergeOp
       continue;
     }
     const w = dt > 0 ? (t - tg[j]) / dt : 0;
+    if (w !== 0 && w !== 1) interpolated = true;
     const w0 = 1 - w;
     out.time[k] = t;
     ax[k] = acc.x[i] * opts.accScale;
@@ -100,6 +104,7 @@ export function mergeOntoAccTimes(acc: TimedVec3, gyro: TimedVec3, opts: MergeOp
     droppedAfter: after,
     droppedInGyroGaps: inGaps,
     maxBridge,
+    interpolated,
   };
 }
 

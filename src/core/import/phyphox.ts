@@ -46,11 +46,11 @@ export function assemblePhyphox(entries: ParsedEntry[], fileName: string, isZip:
   const gyroT = shiftForPauses(gyro.timeS.toArray(), pauses);
   const accScale = acc.group.unit === 'g' ? STANDARD_GRAVITY_MPS2 : 1;
   const gyroScale = gyro.group.unit === 'rad/s' ? DEG_PER_RAD : 1;
-  const merged = mergeOntoAccTimes(
-    { time: accT, x: acc.xyz[0].toArray(), y: acc.xyz[1].toArray(), z: acc.xyz[2].toArray() },
-    { time: gyroT, x: gyro.xyz[0].toArray(), y: gyro.xyz[1].toArray(), z: gyro.xyz[2].toArray() },
-    { accScale, gyroScale },
-  );
+  const raw = {
+    acc: { time: accT, x: acc.xyz[0].toArray(), y: acc.xyz[1].toArray(), z: acc.xyz[2].toArray() },
+    gyro: { time: gyroT, x: gyro.xyz[0].toArray(), y: gyro.xyz[1].toArray(), z: gyro.xyz[2].toArray() },
+  };
+  const merged = mergeOntoAccTimes(raw.acc, raw.gyro, { accScale, gyroScale });
   const props = deviceProperties(device?.table);
   const ios = /apple/i.test(props.get('deviceBrand') ?? '') || /iphone|ipad/i.test(props.get('deviceModel') ?? '') ||
     (props.size === 0 && entries.some((e) => e.iosStyle));
@@ -76,6 +76,8 @@ export function assemblePhyphox(entries: ParsedEntry[], fileName: string, isZip:
     accScale,
     gyroScale,
     timeS: merged.time,
+    raw,
+    sourceToS: (t) => t,
     gaps: pauses.map((p) => ({ startS: p.startS, endS: p.endS, reason: 'pause' }) as Gap),
     zeroEpochMs: startEpochMs,
     meta: {

@@ -66,10 +66,12 @@ export function assembleSensorLogger(entries: ParsedEntry[], fileName: string): 
   const gyroNs = gyro.relNs.toArray();
   const offsetNs = Number(gyro.firstNs - acc.firstNs);
   for (let i = 0; i < gyroNs.length; i++) gyroNs[i] += offsetNs;
-  const merged = mergeOntoAccTimes(vec(accNs, acc), vec(gyroNs, gyro), { accScale, gyroScale: DEG_PER_RAD });
+  const raw = { acc: vec(accNs, acc), gyro: vec(gyroNs, gyro) };
+  const merged = mergeOntoAccTimes(raw.acc, raw.gyro, { accScale, gyroScale: DEG_PER_RAD });
   const timeS = new Float64Array(merged.time.length);
   const zeroNs = merged.time.length ? merged.time[0] : 0;
-  for (let i = 0; i < timeS.length; i++) timeS[i] = (merged.time[i] - zeroNs) / 1e9;
+  const sourceToS = (ns: number) => (ns - zeroNs) / 1e9;
+  for (let i = 0; i < timeS.length; i++) timeS[i] = sourceToS(merged.time[i]);
   const zeroEpochNs = acc.firstNs + BigInt(zeroNs);
   const startEpochMs = Number(zeroEpochNs / 1_000_000n) + Number(zeroEpochNs % 1_000_000n) / 1e6;
   const extra: Record<string, string> = {
@@ -95,6 +97,8 @@ export function assembleSensorLogger(entries: ParsedEntry[], fileName: string): 
     accScale,
     gyroScale: DEG_PER_RAD,
     timeS,
+    raw,
+    sourceToS,
     gaps: [],
     meta: {
       name: fileName.replace(/\.zip$/i, ''),

@@ -64,6 +64,17 @@ export interface RecordingMeta {
   extra?: Record<string, string>;
 }
 
+/**
+ * One sensor's own samples on its own clock, in the recording's time base and units. Imports
+ * whose accelerometer and gyroscope are timed separately keep them (`Recording.native`): the
+ * merged columns interpolate one onto the other, which low-passes it; the Allan deviation of each
+ * sensor uses its own samples (issue 14).
+ */
+export interface SensorStream {
+  timeS: Float64Array;
+  values: Vec3Columns;
+}
+
 export interface Recording {
   /** Seconds since the session start, strictly increasing. */
   timeS: Float64Array;
@@ -74,6 +85,12 @@ export interface Recording {
   steps: Step[];
   gaps: Gap[];
   meta: RecordingMeta;
+  /**
+   * Each sensor's own samples when they were merged onto the other's timestamps (imports):
+   * acc in m/s², gyro in deg/s, both already in the spec frame and sign. Absent = the columns
+   * above are the sensors' own samples.
+   */
+  native?: { acc: SensorStream; gyro: SensorStream };
 }
 
 export function sampleCount(rec: Recording): number {
@@ -130,5 +147,12 @@ export function sliceRecording(rec: Recording, start: number, end: number): Reco
     steps: rec.steps.filter((s) => s.endS >= t0 && s.startS <= t1),
     gaps: rec.gaps.filter((g) => g.endS >= t0 && g.startS <= t1),
     meta: { ...rec.meta },
+    ...(rec.native ? { native: { acc: sliceStream(rec.native.acc, t0, t1), gyro: sliceStream(rec.native.gyro, t0, t1) } } : {}),
   };
+}
+
+/** The samples of a stream with t0 ≤ t ≤ t1 (copies). */
+export function sliceStream(s: SensorStream, t0: number, t1: number): SensorStream {
+  const [a, b] = indexRange(s.timeS, t0, t1);
+  return { timeS: s.timeS.slice(a, b), values: s.values.map((c) => c.slice(a, b)) as Vec3Columns };
 }

@@ -12,6 +12,8 @@ export interface RecordingSummary {
   jitter_ms: number;
   /** Late and dropped frames (bridged for the analyses), doubled frames: not gaps. */
   late_frames: LateFrames;
+  /** Each sensor's own timestamps, when the recording keeps them (imports; Recording.native). */
+  own_clocks?: Record<'acc' | 'gyro', { samples: number; sample_rate_hz: number; late_frames: LateFrames }>;
   gaps: { start_s: number; end_s: number; duration_s: number; reason: string }[];
   quantization: Record<string, { step: number | null; on_grid_fraction: number; distinct_values: number }>;
   mean: Record<string, number>;
@@ -61,6 +63,7 @@ export function summarizeRecording(rec: Recording): RecordingSummary {
     sample_rate_hz: timing.sampleRateHz,
     jitter_ms: timing.jitterS * 1000,
     late_frames: lateFramesOf(timing, durationS(rec)),
+    ...(rec.native ? { own_clocks: { acc: ownClock(rec.native.acc.timeS), gyro: ownClock(rec.native.gyro.timeS) } } : {}),
     gaps: gaps.map((g) => ({ start_s: g.startS, end_s: g.endS, duration_s: g.endS - g.startS, reason: g.reason })),
     quantization,
     mean,
@@ -71,6 +74,12 @@ export function summarizeRecording(rec: Recording): RecordingSummary {
       samples: countInRange(rec.timeS, s.startS, s.endS),
     })),
   };
+}
+
+function ownClock(timeS: Float64Array) {
+  const timing = analyzeTiming(timeS);
+  const n = timeS.length;
+  return { samples: n, sample_rate_hz: timing.sampleRateHz, late_frames: lateFramesOf(timing, n > 1 ? timeS[n - 1] - timeS[0] : 0) };
 }
 
 /** Mean of values[start, end) accumulated in double precision. */
