@@ -1,3 +1,4 @@
+import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
 import { sessionCsvText } from '../src/core/csv/session-csv-format.ts';
 import { simulateScenario } from '../src/core/sim/simulate.ts';
@@ -29,6 +30,13 @@ async function seesTheHandling(page: Page, prefix: string) {
   expect(box.height).toBeGreaterThanOrEqual(44);
   expect(box.width).toBeGreaterThanOrEqual(44);
   await expect(tid(page, `${prefix}-span-whole`)).toHaveCount(0); // nothing typed yet
+  // the picker passes what e2e/a11y.spec.ts asks of every screen (AA, AAA contrast), buttons shown
+  const axe = await new AxeBuilder({ page })
+    .options({ runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] }, rules: { 'color-contrast-enhanced': { enabled: true } } })
+    .include(`[data-testid="${prefix}-setup"]`)
+    .exclude('.js-plotly-plot')
+    .analyze();
+  expect(axe.violations.map((v) => v.id)).toEqual([]);
 }
 
 test('leveling a handled phone: where it moved, then a still span picked', async ({ page }) => {
@@ -131,7 +139,7 @@ test('Allan test of a handled phone: shaded on the setup plot, red notice, the l
   await tid(page, 'allan-guess-skip').click();
   await expect(tid(page, 'allan-results-title')).toBeVisible({ timeout: 30_000 });
   await expect(results).toHaveAttribute('data-state', 'moved');
-  await expect(tid(page, 'allan-motion')).toContainText(/The phone moved in the analysed span.*the phone moved between 10\.\d s and 1[67]\.\d s/);
+  await expect(tid(page, 'allan-motion')).toContainText(/The phone moved in the analysed span: this curve is not only sensor noise\. The phone moved between 10\.\d s and 1[67]\.\d s/);
   await expect(tid(page, 'allan-notes')).toContainText('the Allan variance test needs a static record');
 
   await tid(page, 'allan-use-longest').click();

@@ -5,6 +5,7 @@ import { baseConfig, baseLayout, loadPlotly } from './plotly.ts';
 const AXIS_COLORS = ['#d62728', '#2ca02c', '#1f77b4'];
 const MOVED_FILL = 'rgba(214, 39, 40, 0.28)';
 const PICKED_FILL = 'rgba(31, 119, 180, 0.14)';
+const HEIGHT = 280;
 
 /** Where the phone moved (stillness/detect.ts) and what to do when the student drags a span. */
 export interface StillnessOverlay {
@@ -80,7 +81,7 @@ export async function plotSessionMotion(
   testid: string,
 ): Promise<SessionMotionPlot> {
   const Plotly = await loadPlotly();
-  const div = h('div', { class: 'plot', testid });
+  const div = h('div', { class: 'plot', testid, style: `min-height: ${HEIGHT}px` });
   el.append(div);
   const traces = ['x', 'y', 'z'].map((n, k) => ({
     type: 'scatter' as const,
@@ -93,11 +94,11 @@ export async function plotSessionMotion(
   const moved = movedShapes(overlay);
   const layout = {
     ...baseLayout,
-    height: 240,
-    margin: { ...baseLayout.margin, t: 36, b: 72 },
+    height: HEIGHT,
+    margin: { ...baseLayout.margin, t: 36, b: 96 },
     title: { text: text.title, font: { size: 14 }, y: 0.97 },
-    legend: { orientation: 'h' as const, x: 1, xanchor: 'right' as const, y: -0.4 },
-    xaxis: { title: { text: text.timeAxis } },
+    legend: { orientation: 'h' as const, x: 1, xanchor: 'right' as const, y: -0.42, yanchor: 'top' as const },
+    xaxis: { title: { text: text.timeAxis, standoff: 4 } },
     yaxis: { title: { text: text.rateAxis }, automargin: true, fixedrange: true },
     shapes: moved,
     annotations: movedNotes(overlay),

@@ -61,7 +61,7 @@ export function notesCard(result: AllanResult): HTMLElement {
 }
 
 /** A note as a sentence: capital and full stop in English, '。' in Chinese. */
-const sentence = (x: string) => {
+export const sentence = (x: string): string => {
   if (!x) return x;
   if (currentLanguage() !== 'en') return /[。！？.]$/.test(x) ? x : `${x}。`;
   return x[0].toUpperCase() + x.slice(1) + (/[.!?]$/.test(x) ? '' : '.');

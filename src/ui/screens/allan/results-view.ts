@@ -9,7 +9,7 @@ import { tAllan as t } from '../../i18n/messages/allan.ts';
 import { coefficientsCsv, curvesCsv, dominantShortTau, SENSOR_AXES, termLabel, type Sensor, type ShortTauGuess } from './allan-tables.ts';
 import { coefficientTable } from './coef-table.ts';
 import { datasheetCard } from './datasheet-view.ts';
-import { notesCard, questionsCard, readingsCard } from './explain.ts';
+import { notesCard, questionsCard, readingsCard, sentence } from './explain.ts';
 import { fill, userText } from './i18n-helpers.ts';
 import { guessLabel } from './prediction.ts';
 
@@ -88,7 +88,7 @@ function motionNotice(notes: readonly CoreText[]): HTMLElement | null {
   const where = note?.params.moved;
   if (!note || typeof where !== 'object') return null;
   return h('div', { class: 'notice error', role: 'alert', testid: 'allan-motion' },
-    h('strong', {}, t('motionTitle')), ' ', sayText(where), '. ', t('motionPick'));
+    h('strong', {}, t('motionTitle')), ' ', sentence(sayText(where)), ' ', t('motionPick'));
 }
 
 /** The student's prediction beside what the analysis identified at short τ, per sensor. */
