@@ -94,7 +94,7 @@ export class FrameClock {
   push(tS: number): number {
     const T = this.periodS;
     const c = this.counts;
-    this.shifts.length = 0;
+    if (this.shifts.length) this.shifts.length = 0;
     const i = this.n++;
     if (i === 0) return this.restart(tS, 0);
     const dt = tS - this.lastT;
@@ -105,7 +105,7 @@ export class FrameClock {
     }
     this.lastWasGap = false;
     this.lastT = tS;
-    this.forgetOldHoles(i);
+    if (this.holes.length) this.forgetOldHoles(i);
     let step = Math.round((tS - this.expectS) / T);
     while (step <= 0 && this.holes.length > 0) {
       // the samples since the latest hole came late: they belong one slot earlier

@@ -43,9 +43,13 @@ export function analyzeTiming(timeS: Float64Array, start = 0, end = timeS.length
   if (!(periodS > 0)) periodS = (timeS[end - 1] - timeS[start]) / (n - 1);
   // One pass with that period, then the period from the slots it found (time spanned over
   // slots spanned outside gaps: the slot count pins it down to the jitter over the record).
-  const first = runClock(timeS, start, end, periodS);
-  if (first.spannedSlots > 0) periodS = first.spannedS / first.spannedSlots;
-  const clock = runClock(timeS, start, end, periodS, slots).clock;
+  // The slot loop absorbs a small period error (steady lag ≈ 64 × the error per frame), so the
+  // slots found with the guess stand unless the refined period differs by more than 0.1 %.
+  let run = runClock(timeS, start, end, periodS, slots);
+  const refined = run.spannedSlots > 0 ? run.spannedS / run.spannedSlots : periodS;
+  if (Math.abs(refined - periodS) > 1e-3 * periodS) run = runClock(timeS, start, end, refined, slots);
+  periodS = refined;
+  const clock = run.clock;
   const c = clock.counts;
   return {
     sampleRateHz: 1 / periodS,
@@ -96,6 +100,15 @@ function runClock(timeS: Float64Array, start: number, end: number, periodS: numb
   return { clock, spannedS, spannedSlots };
 }
 
+/** The first period guess alone (enough for the gap threshold, which needs T only above 83 ms). */
+function quickPeriod(timeS: Float64Array): number {
+  const m = Math.min(timeS.length - 1, MEDIAN_SCAN);
+  if (m < 1) return NaN;
+  const dt = new Float64Array(m);
+  for (let i = 0; i < m; i++) dt[i] = timeS[i + 1] - timeS[i];
+  return periodGuess(dt);
+}
+
 /** The gap rule of the timing model, for callers that only have a period. */
 export { gapThresholdS };
 
@@ -103,7 +116,7 @@ export { gapThresholdS };
  * Gaps from the timestamps: intervals longer than the bridge limit, max(0.25 s, 3 periods)
  * (frame-clock.ts). Late and dropped frames are not gaps: they are counted by `analyzeTiming`.
  */
-export function detectTimestampGaps(timeS: Float64Array, periodS = analyzeTiming(timeS).periodS): Gap[] {
+export function detectTimestampGaps(timeS: Float64Array, periodS = quickPeriod(timeS)): Gap[] {
   const gaps: Gap[] = [];
   if (!(periodS > 0)) return gaps;
   const limit = gapThresholdS(periodS);
