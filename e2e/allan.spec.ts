@@ -60,7 +60,9 @@ test('Allan test of the 2-hour example: coefficients near the simulated truth, C
   await expect(tid(page, 'allan-results-title')).toBeVisible({ timeout: 30_000 });
   await expect(tid(page, 'allan-verdict')).toContainText('White noise (slope −½)');
   await expect(tid(page, 'allan-span-used')).toContainText('overlapping estimator, octave τ grid; raw data');
-  await expect(tid(page, 'allan-notes')).toContainText('interpolated onto a uniform 60.000 Hz grid');
+  // the example is stamped as a browser does: late frames bridged, not a resampling (docs/timing.md)
+  await expect(tid(page, 'allan-notes')).toContainText('Timestamps follow a 60.000 Hz clock');
+  await expect(tid(page, 'allan-notes')).toContainText('late or dropped frame(s)');
 
   await tid(page, 'allan-show-gyro').click();
   await expect(tid(page, 'allan-coef-value-gyro_x-white_noise')).toContainText('°/√h');

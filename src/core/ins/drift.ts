@@ -11,6 +11,7 @@ import { runStrapdown, type InsOutputs, type InsRunInfo } from './mechanization.
 import { driftNotes, typicalDtS } from './drift-notes.ts';
 import { indexRange, sliceRecording } from '../recording/recording.ts';
 import { detectStillness, movingWithin, type MovingSpan, type StillnessReport } from '../stillness/detect.ts';
+import { gapThresholdS } from '../recording/frame-clock.ts';
 
 export { predictedDrift, staticEquivalentBiases, type PredictInputs, type PredictedRow } from './predicted-drift.ts';
 
@@ -134,9 +135,11 @@ export function runDrift(
   const span = t[n - 1] - t0;
   const nSeries = Math.floor(span / o.everyS + 1e-9) + 1;
   const dtS = typicalDtS(t);
-  // A table time just past the end (a "120 s" record at 60 Hz ends at 119.983 s) is evaluated
-  // at the last sample when it is within one typical dt of it; the row says where.
-  const evalAt = (tt: number) => (tt <= span ? tt : tt <= span + dtS ? span : NaN);
+  // A table time just past the end (a "120 s" record at 60 Hz ends at 119.983 s, earlier when
+  // its last frames came late) is evaluated at the last sample when the rest is shorter than a
+  // gap (the timing model's bridge limit, docs/timing.md); the row says where.
+  const endSlack = gapThresholdS(dtS);
+  const evalAt = (tt: number) => (tt <= span ? tt : tt <= span + endSlack ? span : NaN);
   const rel = new Set<number>();
   for (let j = 0; j < nSeries; j++) rel.add(j * o.everyS);
   for (const tt of o.tableTimesS) if (!Number.isNaN(evalAt(tt))) rel.add(evalAt(tt));

@@ -1,7 +1,7 @@
 import type { CoreText } from '../text.ts';
 import { SIM_TEXTS as T } from './texts.ts';
 import { planScenario, type ScenarioName } from './scenarios.ts';
-import { simulateScenario, type SimulateOptions, type SimulationResult } from './simulate.ts';
+import { browserTimingOptions, simulateScenario, type SimulateOptions, type SimulationResult } from './simulate.ts';
 
 /**
  * Built-in example sessions, generated on the device from a seed (nothing is shipped). Each
@@ -24,7 +24,8 @@ export interface ExampleSession {
 const EXAMPLE_TITLES: readonly CoreText[] = [T('exAllanTitle'), T('exCalibrationTitle'), T('exLevelingTitle'), T('exDriftTitle')];
 
 export function exampleSessions(seed = 2015): ExampleSession[] {
-  const base = { preset: 'iphone4-paper', rateHz: 60, latDeg: 30.5, heightM: 30, jitterStdS: 0.0005, timestampResolutionS: 1e-4 };
+  // stamped as a phone browser does (docs/timing.md): dispatch jitter and 2 % late events
+  const base = { preset: 'iphone4-paper', rateHz: 60, latDeg: 30.5, heightM: 30, ...browserTimingOptions(60) };
   const defs: Omit<ExampleSession, 'generate' | 'approxSamples'>[] = [
     {
       id: 'example-allan-2h',

@@ -25,7 +25,7 @@ export const SIM_TEXTS = defineCoreTexts('sim', {
   idealTitle: 'Ideal sensor (no errors)',
   idealProvenance: 'exact by construction: b = 0, M = I, no noise, no quantization.',
   exAllanTitle: 'Allan variance: 2 h static (virtual iPhone 4)',
-  exAllanDescription: 'Phone face up on a table for two hours, 60 Hz. Open it in the Allan screen.',
+  exAllanDescription: 'Phone face up on a table for two hours, 60 Hz, with the late frames of a browser. Open it in the Allan screen.',
   exCalibrationTitle: 'Six-position calibration with 360° turns',
   exCalibrationDescription: 'x/y/z up and down, 30 s each, then a full turn each way about each axis.',
   exLevelingTitle: 'Initial leveling: six tilt poses',

@@ -1,9 +1,9 @@
 import { strToU8 } from 'fflate';
 import { describe, expect, it } from 'vitest';
-import { DataError } from '../../../src/core/errors.ts';
 import { createFolderImporter, describeImport, folderEntryPath, folderNameOf, importBytes } from '../../../src/core/import/import.ts';
 import type { Recording } from '../../../src/core/recording/recording.ts';
 import { phyphoxExport, sensorLoggerExport, zip } from './fixtures.ts';
+import { problemOf } from '../problem-of.ts';
 
 /** Feed files to a folder import in small chunks, as the CLI and the worker do. */
 function importFolder(name: string, files: Record<string, string | Uint8Array>, chunk = 333): Recording {
@@ -18,15 +18,6 @@ function importFolder(name: string, files: Record<string, string | Uint8Array>, 
   return imp.finish();
 }
 
-function problem(fn: () => unknown): DataError {
-  try {
-    fn();
-  } catch (e) {
-    if (e instanceof DataError) return e;
-    throw e;
-  }
-  throw new Error('no DataError');
-}
 
 const same = (a: Recording, b: Recording) => {
   expect(Array.from(a.timeS)).toEqual(Array.from(b.timeS));
@@ -68,12 +59,12 @@ describe('an unzipped export (folder) reads exactly like its ZIP', () => {
 
 describe('a folder that is not an export', () => {
   it('empty, no CSV, or CSVs of neither app: one DataError naming the folder and what was expected', () => {
-    const empty = problem(() => importFolder('Empty', {}));
+    const empty = problemOf(() => importFolder('Empty', {}));
     expect(empty.file).toBe('Empty');
     expect(empty.message).toMatch(/^the folder is empty; the CSV files of an unzipped export: phyphox \(e\.g\. Accelerometer\.csv/);
-    const noCsv = problem(() => importFolder('Pics', { 'a.png': 'x', 'b.txt': 'y' }));
+    const noCsv = problemOf(() => importFolder('Pics', { 'a.png': 'x', 'b.txt': 'y' }));
     expect(noCsv.message).toMatch(/no CSV files \(found: a\.png, b\.txt\)/);
-    const neither = problem(() => importFolder('Stuff', { 'prices.csv': 'item,price\nbread,2\n' }));
+    const neither = problemOf(() => importFolder('Stuff', { 'prices.csv': 'item,price\nbread,2\n' }));
     expect(neither.file).toBe('Stuff');
     expect(neither.message).toMatch(/neither a phyphox nor a Sensor Logger export \(CSV files: prices\.csv\)/);
   });
@@ -82,7 +73,7 @@ describe('a folder that is not an export', () => {
     const { files } = phyphoxExport({ durationS: 1 });
     const lines = files['Accelerometer.csv'].split('\n');
     lines[5] = lines[5].replace(/^([^,]+),([^,]+)/, '$1,abc');
-    const e = problem(() => importFolder('MyExport', { ...files, 'Accelerometer.csv': lines.join('\n') }));
+    const e = problemOf(() => importFolder('MyExport', { ...files, 'Accelerometer.csv': lines.join('\n') }));
     expect(e.file).toBe('MyExport/Accelerometer.csv');
     expect(e.line).toBe(6);
     expect(e.field).toBe('Acceleration x (m/s^2)');

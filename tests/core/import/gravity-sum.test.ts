@@ -1,22 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { DataError } from '../../../src/core/errors.ts';
 import { describeImport, importBytes } from '../../../src/core/import/import.ts';
 import { ACC_SIGMA, sensorLoggerExport, TRUTH_ACC, zip } from './fixtures.ts';
+import { problemOf } from '../problem-of.ts';
 
 const mean = (a: ArrayLike<number>) => Array.from(a).reduce((s, v) => s + v, 0) / a.length;
 const META_ANDROID =
   'version,device name,recording epoch time,recording time,recording timezone,platform,appVersion,sensors,sampleRateMs,standardisation,platform version\n' +
   '3,Pixel 8,1700000000000,2023-11-14_22-13-20,Europe/Berlin,android,1.32.1,"Accelerometer|Gravity|Gyroscope",10,false,14\n';
 
-function problem(fn: () => unknown): DataError {
-  try {
-    fn();
-  } catch (e) {
-    if (e instanceof DataError) return e;
-    throw e;
-  }
-  throw new Error('no DataError');
-}
 
 describe('Sensor Logger Accelerometer.csv (gravity removed) + Gravity.csv → specific force', () => {
   for (const platform of ['android', 'ios'] as const) {
@@ -67,7 +58,7 @@ describe('Sensor Logger Accelerometer.csv (gravity removed) + Gravity.csv → sp
   });
 
   it('Accelerometer.csv without Gravity.csv is refused, saying gravity is missing', () => {
-    const e = problem(() => importBytes('sl.zip', zip(sensorLoggerExport({ durationS: 1, accFiles: ['Accelerometer'] }).files)));
+    const e = problemOf(() => importBytes('sl.zip', zip(sensorLoggerExport({ durationS: 1, accFiles: ['Accelerometer'] }).files)));
     expect(e.file).toBe('sl.zip/Accelerometer.csv');
     expect(e.message).toMatch(/gravity removed and there is no Gravity\.csv/);
   });
@@ -92,7 +83,7 @@ describe('Sensor Logger headers with names and units; files present but not unde
   it('a gyroscope file with unrecognised columns: the message names the file and the columns found', () => {
     const { files } = sensorLoggerExport({ durationS: 1, gyroFiles: ['GyroscopeUncalibrated'] });
     const bad = files['GyroscopeUncalibrated.csv'].replace('time,seconds_elapsed,z,y,x', 'time,seconds_elapsed,alpha,beta,gamma');
-    const e = problem(() => importBytes('sl.zip', zip({ ...files, 'GyroscopeUncalibrated.csv': bad })));
+    const e = problemOf(() => importBytes('sl.zip', zip({ ...files, 'GyroscopeUncalibrated.csv': bad })));
     expect(e.file).toBe('sl.zip/GyroscopeUncalibrated.csv');
     expect(e.line).toBe(1);
     expect(e.message).toContain('found: "time", "seconds_elapsed", "alpha", "beta", "gamma"');
@@ -102,7 +93,7 @@ describe('Sensor Logger headers with names and units; files present but not unde
   it('an accelerometer file with unrecognised columns: named the same way', () => {
     const { files } = sensorLoggerExport({ durationS: 1, accFiles: ['TotalAcceleration'] });
     const bad = files['TotalAcceleration.csv'].replace('time,seconds_elapsed,z,y,x', 'time,seconds_elapsed,u,v,w');
-    const e = problem(() => importBytes('sl.zip', zip({ ...files, 'TotalAcceleration.csv': bad })));
+    const e = problemOf(() => importBytes('sl.zip', zip({ ...files, 'TotalAcceleration.csv': bad })));
     expect(e.file).toBe('sl.zip/TotalAcceleration.csv');
     expect(e.message).toContain('"u", "v", "w"');
   });

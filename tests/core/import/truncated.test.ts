@@ -7,16 +7,8 @@ import { DataError } from '../../../src/core/errors.ts';
 import { createFolderImporter, describeImport, importBytes } from '../../../src/core/import/import.ts';
 import { IMPORT_TEXTS } from '../../../src/core/import/texts.ts';
 import { phyphoxExport, sampleSeries, sensorLoggerExport, TRUTH_ACC, zip } from './fixtures.ts';
+import { problemOf } from '../problem-of.ts';
 
-function problem(fn: () => unknown): DataError {
-  try {
-    fn();
-  } catch (e) {
-    if (e instanceof DataError) return e;
-    throw e;
-  }
-  throw new Error('no DataError');
-}
 
 /** The text cut `chars` characters into its last row (no newline after it). */
 function cutLastRow(text: string, chars: number): { text: string; lines: number } {
@@ -78,7 +70,7 @@ describe('a phyphox / Sensor Logger CSV whose last line is cut off', () => {
     const lines = files['Accelerometer.csv'].split('\n');
     const mid = [...lines];
     mid[50] = mid[50].slice(0, 20);
-    const e = problem(() => importBytes(NAME, zip({ ...files, 'Accelerometer.csv': mid.join('\n') })));
+    const e = problemOf(() => importBytes(NAME, zip({ ...files, 'Accelerometer.csv': mid.join('\n') })));
     expect([e.file, e.line]).toEqual([`${NAME}/Accelerometer.csv`, 51]);
     expect(e.message).toMatch(/expected 5 fields like the header, found 2/);
     const terminated = cutLastRow(files['Accelerometer.csv'], 25).text + '\n';
@@ -113,7 +105,7 @@ describe('the app\'s session CSV whose last line is cut off', () => {
     const lines = full.split('\n');
     const at = lines.findIndex((l) => l.startsWith('time_s')) + 10;
     lines[at] = lines[at].replace(/,9\.8,/, ',x,');
-    const e = problem(() => parseSessionCsv(lines.join('\n'), 'session.csv'));
+    const e = problemOf(() => parseSessionCsv(lines.join('\n'), 'session.csv'));
     expect([e.line, e.field]).toEqual([at + 1, 'acc_z_mps2']);
   });
 

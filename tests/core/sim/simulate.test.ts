@@ -7,6 +7,7 @@ import { SIX_POSITION_POSES, TURN_LABELS } from '../../../src/core/sim/scenarios
 import { simulateScenario } from '../../../src/core/sim/simulate.ts';
 import { imuModelFromSpec } from '../../../src/core/sim/spec.ts';
 import { createVirtualPhone } from '../../../src/core/sim/virtual-phone.ts';
+import { analyzeTiming } from '../../../src/core/recording/timing.ts';
 
 describe('reproducibility', () => {
   const opts = { preset: 'iphone4-paper', durationS: 20, jitterStdS: 0.0005, timestampResolutionS: 1e-4 };
@@ -89,7 +90,10 @@ describe('examples', () => {
     expect(ex.map((e) => e.scenario)).toEqual(['static', 'six-position', 'leveling', 'drift']);
     expect(ex[0].approxSamples).toBe(7200 * 60);
     const drift = ex[3].generate();
-    expect(drift.recording.timeS.length).toBe(120 * 60);
+    // 120 s of 60 Hz ticks, less the ones the browser-like late events coalesced
+    const late = analyzeTiming(drift.recording.timeS).counts.missedFrames;
+    expect(late).toBeGreaterThan(0);
+    expect(drift.recording.timeS.length + late).toBe(120 * 60);
     expect(drift.recording.steps[0].label).toBe('drift');
     const lev = ex[2].generate();
     expect(lev.recording.steps.map((s) => s.label)).toEqual(['pos1', 'pos2', 'pos3', 'pos4', 'pos5', 'pos6']);

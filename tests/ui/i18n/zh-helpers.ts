@@ -1,4 +1,3 @@
-import { isDataError, type DataError } from '../../../src/core/errors.ts';
 import { setLanguage } from '../../../src/ui/i18n/i18n.ts';
 
 /**
@@ -19,13 +18,4 @@ export function inChinese<T>(fn: () => T): T {
   }
 }
 
-/** The DataError `fn` throws (fails the test when it throws something else or nothing). */
-export function problemOf(fn: () => unknown): DataError {
-  try {
-    fn();
-  } catch (e) {
-    if (isDataError(e)) return e as DataError;
-    throw e;
-  }
-  throw new Error('expected a DataError');
-}
+export { problemOf } from '../../core/problem-of.ts';

@@ -27,7 +27,7 @@ export const tCoreSim = defineMessages(SIM_TEXTS.en, {
   idealTitle: '理想传感器（无误差）',
   idealProvenance: '按构造精确：b = 0，M = I，无噪声，无量化。',
   exAllanTitle: '阿伦方差：静止 2 小时（虚拟 iPhone 4）',
-  exAllanDescription: '手机屏幕朝上平放在桌上两小时，60 Hz。请在阿伦方差界面中打开。',
+  exAllanDescription: '手机屏幕朝上平放在桌上两小时，60 Hz，带有浏览器的迟到帧。请在阿伦方差界面中打开。',
   exCalibrationTitle: '六位置标定，含 360° 转动',
   exCalibrationDescription: 'x/y/z 轴分别朝上、朝下各 30 s，然后绕每个轴正反各转一整圈。',
   exLevelingTitle: '初始调平：六个倾斜姿态',
