@@ -1,3 +1,4 @@
+import { gapThresholdS } from '../recording/frame-clock.ts';
 import { median } from '../recording/timing.ts';
 
 /** Samples of one three-axis sensor on its own time base (any time unit, strictly increasing). */
@@ -15,9 +16,12 @@ export interface MergeOptions {
   gyroScale: number;
   /**
    * Longest gyro interval that may be bridged by interpolation, in the time unit of the inputs.
-   * Default: 2 × the median gyro interval (the gap rule of PLATFORM_NOTES, dt > ~2× median).
+   * Default: the timing model's bridge limit, max(0.25 s, 3 periods) of the gyro (docs/timing.md):
+   * late and dropped frames are bridged, a gap is not.
    */
   maxBridge?: number;
+  /** Input time unit → seconds (1e-9 for nanoseconds), for the default bridge limit. */
+  timeToS?: number;
 }
 
 export interface MergeResult {
@@ -50,7 +54,7 @@ export function mergeOntoAccTimes(acc: TimedVec3, gyro: TimedVec3, opts: MergeOp
   const tg = gyro.time;
   const na = ta.length;
   const ng = tg.length;
-  const maxBridge = opts.maxBridge ?? 2 * medianInterval(tg);
+  const maxBridge = opts.maxBridge ?? bridgeLimit(tg, opts.timeToS ?? 1);
   const out = {
     time: new Float64Array(na),
     acc: [new Float64Array(na), new Float64Array(na), new Float64Array(na)] as MergeResult['acc'],
@@ -106,6 +110,11 @@ export function mergeOntoAccTimes(acc: TimedVec3, gyro: TimedVec3, opts: MergeOp
     maxBridge,
     interpolated,
   };
+}
+
+/** The bridge limit in the input's time unit: gapThresholdS of the median interval. */
+function bridgeLimit(time: Float64Array, timeToS: number): number {
+  return gapThresholdS(medianInterval(time) * timeToS) / timeToS;
 }
 
 /** Median of the first differences (NaN for fewer than two samples). */

@@ -67,7 +67,7 @@ export function assembleSensorLogger(entries: ParsedEntry[], fileName: string): 
   const offsetNs = Number(gyro.firstNs - acc.firstNs);
   for (let i = 0; i < gyroNs.length; i++) gyroNs[i] += offsetNs;
   const raw = { acc: vec(accNs, acc), gyro: vec(gyroNs, gyro) };
-  const merged = mergeOntoAccTimes(raw.acc, raw.gyro, { accScale, gyroScale: DEG_PER_RAD });
+  const merged = mergeOntoAccTimes(raw.acc, raw.gyro, { accScale, gyroScale: DEG_PER_RAD, timeToS: 1e-9 });
   const timeS = new Float64Array(merged.time.length);
   const zeroNs = merged.time.length ? merged.time[0] : 0;
   const sourceToS = (ns: number) => (ns - zeroNs) / 1e9;

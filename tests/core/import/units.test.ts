@@ -75,7 +75,7 @@ describe('mergeOntoAccTimes', () => {
     const acc = { time: f64([0, 1, 1.5, 2, 3, 7.5, 9, 10]), x: f64([1, 2, 3, 4, 5, 6, 7, 8]), y: f64(Array(8).fill(0)), z: f64(Array(8).fill(-1)) };
     const gyro = { time: f64([0.5, 1.5, 2.5, 3.5, 7, 8, 9]), x: f64([0, 10, 20, 30, 40, 50, 60]), y: f64(Array(7).fill(1)), z: f64(Array(7).fill(2)) };
     const m = mergeOntoAccTimes(acc, gyro, { accScale: -2, gyroScale: 10 });
-    // median gyro dt = 1 → bridge ≤ 2; t = 0 and t = 10 lie outside the gyro span [0.5, 9]
+    // median gyro dt = 1 s → bridge ≤ max(0.25 s, 3 dt) = 3 s; t = 0 and t = 10 lie outside the gyro span [0.5, 9]
     expect(Array.from(m.time)).toEqual([1, 1.5, 2, 3, 7.5, 9]);
     expect(Array.from(m.gyro[0])).toEqual([50, 100, 150, 250, 450, 600]);
     expect(Array.from(m.acc[0])).toEqual([-4, -6, -8, -10, -12, -14]);
