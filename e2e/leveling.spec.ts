@@ -12,7 +12,7 @@ const POSES = [
 const ZERO = { x: 0, y: 0, z: 0 };
 
 /**
- * Chrome rounds every axis to 0.1 m/s² (PLATFORM_NOTES) and the override is noiseless, so the
+ * Chrome rounds every axis to 0.1 m/s² (docs/platform.md) and the override is noiseless, so the
  * rounding does not average out: each axis may be off by up to 0.05 m/s². Propagated through
  * eq. 15–16 at g ≈ 9.8 and these tilts that is ≤ 0.05/(g cos θ) ≈ 0.31° in pitch and
  * ≤ 0.05·(|f_y| + |f_z|)/(f_y² + f_z²) ≈ 0.45° in roll; 0.5° covers both.

@@ -12,7 +12,7 @@ export interface Xyz {
 
 /**
  * CDP virtual sensors: Chrome then fires real, trusted devicemotion events at ~60 Hz with its
- * 0.1 rounding (PLATFORM_NOTES). Overrides must be enabled before the page adds listeners.
+ * 0.1 rounding (docs/platform.md). Overrides must be enabled before the page adds listeners.
  */
 export async function enableVirtualSensors(context: BrowserContext, page: Page): Promise<CDPSession> {
   await context.grantPermissions(['accelerometer', 'gyroscope']).catch(() => undefined);

@@ -10,7 +10,7 @@ export interface SampleBatch {
 }
 
 /**
- * Buffers samples in preallocated typed arrays and hands out ~1 s batches (PLATFORM_NOTES:
+ * Buffers samples in preallocated typed arrays and hands out ~1 s batches (docs/platform.md:
  * write ≈ 1 s chunks, one transaction each). Nothing accumulates beyond one batch.
  */
 export class SampleChunker {

@@ -20,7 +20,7 @@ export function genericSensorsAvailable(): boolean {
 /**
  * Optional Chromium path: `sensor.timestamp` is the platform reading time (better than
  * DeviceMotion's dispatch time). A sample is emitted on each accelerometer reading with the
- * latest gyro reading. Note (PLATFORM_NOTES): `reading` fires only when the rounded value
+ * latest gyro reading. Note (docs/platform.md): `reading` fires only when the rounded value
  * changes, so a very still phone can produce irregular timing — the recorder detects gaps.
  */
 export class GenericSensorSource implements MotionSource {

@@ -1,6 +1,6 @@
 /**
  * What kind of motion API the browser has. All browsers on iOS are WebKit and (per WebKit
- * source, PLATFORM_NOTES) deliver accelerationIncludingGravity with the inverse of the spec
+ * source, docs/platform.md) deliver accelerationIncludingGravity with the inverse of the spec
  * sign; the session keeps the flag and the live screen's face-up check confirms it.
  */
 export interface PlatformInfo {

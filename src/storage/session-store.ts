@@ -6,7 +6,7 @@ import type { ChunkRecord, ExperimentKind, SessionRecord } from './schema.ts';
 /**
  * Session verbs over IndexedDB. Chunks are appended with relaxed durability, each in one
  * transaction together with the session's running totals, so whatever was committed before a
- * crash is consistent; closing a session is a strict write (PLATFORM_NOTES, IndexedDB).
+ * crash is consistent; closing a session is a strict write (docs/platform.md, IndexedDB).
  */
 export interface NewSession {
   name: string;

@@ -11,7 +11,7 @@ const ev = (x: number | null, z: number, alpha: number, beta: number, gamma: num
 
 describe('DeviceMotion adapter', () => {
   it('maps alpha/beta/gamma to rates about x/y/z in deg/s, unchanged', () => {
-    // PLATFORM_NOTES: virtual gyro (0.01, 0.0001, −1) rad/s → alpha 0.6, beta 0, gamma −57.3
+    // docs/platform.md: virtual gyro (0.01, 0.0001, −1) rad/s → alpha 0.6, beta 0, gamma −57.3
     const s = deviceMotionToSample(ev(0.1, 9.8, 0.6, 0, -57.3), 1)!;
     expect(s.gyro).toEqual([0.6, 0, -57.3]);
     expect(s.acc).toEqual([0.1, 0.5, 9.8]);

@@ -57,7 +57,7 @@ export function recordingQuantization(rec: Recording): (number | null)[] {
 }
 
 /**
- * Chrome's 0.1 rounding (PLATFORM_NOTES) when the first differences cannot show it: with so
+ * Chrome's 0.1 rounding (docs/platform.md) when the first differences cannot show it: with so
  * little noise that each pose reads one value, the smallest difference is a move between poses.
  * Full-precision data is never entirely on a 0.1 grid, so the check is safe.
  */

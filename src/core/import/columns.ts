@@ -1,6 +1,6 @@
 /**
  * Column matching for phyphox headers by axis letter + unit, never by exact strings
- * (FORMATS.md): Android `"Acceleration x (m/s^2)"`, iOS `"X (m/s^2)"`, gyro
+ * (docs/formats.md): Android `"Acceleration x (m/s^2)"`, iOS `"X (m/s^2)"`, gyro
  * `"Gyroscope x (rad/s)"` / `"X (rad/s)"`, time `"Time (s)"`. A file may hold one sensor or
  * several (a custom experiment): every (unit, x/y/z) triple becomes one sensor group.
  */

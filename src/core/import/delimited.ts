@@ -1,7 +1,7 @@
 import { DecodeUTF8 } from 'fflate';
 
 /**
- * Streaming delimited-text reader for other apps' exports (FORMATS.md "phyphox": five variants —
+ * Streaming delimited-text reader for other apps' exports (docs/formats.md "phyphox": five variants —
  * comma / tab / semicolon separator with a decimal point, tab / semicolon with a decimal comma).
  *
  * - Bytes go in (`push`), UTF-8 is decoded incrementally (fflate `DecodeUTF8`), lines come out;

@@ -9,7 +9,7 @@ import { mergeOntoAccTimes } from './merge.ts';
 import { IMPORT_TEXTS as T } from './texts.ts';
 
 /**
- * phyphox exports (FORMATS.md) → one six-channel Recording.
+ * phyphox exports (docs/formats.md) → one six-channel Recording.
  *
  * - Streams are found by their header (axis letter + unit), in every CSV of the ZIP or in the one
  *   bare CSV. An accelerometer WITH gravity and a gyroscope are both needed: a single-sensor

@@ -10,7 +10,7 @@ import { mergeOntoAccTimes } from './merge.ts';
 import { IMPORT_TEXTS as T } from './texts.ts';
 
 /**
- * Sensor Logger ZIP (FORMATS.md) → one six-channel Recording.
+ * Sensor Logger ZIP (docs/formats.md) → one six-channel Recording.
  *
  * Streams, by file name (columns by header name: `time,seconds_elapsed,z,y,x`):
  * - accelerometer: AccelerometerUncalibrated.csv (gravity-inclusive, not OS-compensated), else

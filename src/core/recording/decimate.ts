@@ -1,7 +1,7 @@
 import type { Column } from './recording.ts';
 
 /**
- * Min/max envelope for plotting (PLATFORM_NOTES: downsample to a few times the plot width):
+ * Min/max envelope for plotting (docs/platform.md: downsample to a few times the plot width):
  * each of `buckets` equal time bins contributes its minimum and maximum, in time order, so
  * spikes survive decimation. Returns at most 2·buckets points per channel.
  */

@@ -2,7 +2,7 @@ import type { Column } from './recording.ts';
 import { selectKth } from './select.ts';
 
 /**
- * Quantization step detection from first differences (PLATFORM_NOTES: Chrome rounds acceleration
+ * Quantization step detection from first differences (docs/platform.md: Chrome rounds acceleration
  * to 0.1 m/s² and rotation rate to 0.1 °/s). A channel is quantized with step q when (almost)
  * every value is an integer multiple of q; q is found as the smallest non-zero first difference
  * that is common, then checked against all values.

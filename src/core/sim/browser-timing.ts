@@ -1,7 +1,7 @@
 import type { Rng } from '../random/seeded.ts';
 
 /**
- * What a phone browser delivers (PLATFORM_NOTES.md): DeviceMotion events on a fixed timer
+ * What a phone browser delivers (docs/platform.md): DeviceMotion events on a fixed timer
  * (Chrome 16.7 ms, iOS 1/60 s) that repeat the last sensor value when the sensor has produced
  * nothing new (sample-and-hold); the sensor itself may run at another rate. Timestamps are
  * dispatch times with jitter and a 0.1 ms granularity (Chrome). Hidden-page spans deliver

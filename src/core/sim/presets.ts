@@ -79,7 +79,7 @@ export const CURRENT_PHONE: SimPreset = {
   },
 };
 
-/** The same phone as delivered by Chrome: rounded to 0.1 m/s² and 0.1 °/s (PLATFORM_NOTES). */
+/** The same phone as delivered by Chrome: rounded to 0.1 m/s² and 0.1 °/s (docs/platform.md). */
 export const CURRENT_PHONE_CHROME: SimPreset = {
   ...clonePreset(CURRENT_PHONE),
   name: 'current-phone-chrome',

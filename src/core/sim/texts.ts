@@ -21,7 +21,7 @@ export const SIM_TEXTS = defineCoreTexts('sim', {
     'current consumer 6-axis IMUs (≈ 80 µg/√Hz, ≈ 0.004 °/s/√Hz); bias, scale and misalignment after ' +
     'factory calibration of the order seen in phones (tens of mg, ~0.1–0.5 °/s, 0.1–1 %).',
   chromeTitle: 'Typical current phone in Chrome (0.1 m/s², 0.1 °/s rounding)',
-  chromeProvenance: '{base} Rounding steps as Chrome applies them (PLATFORM_NOTES.md).',
+  chromeProvenance: '{base} Rounding steps as Chrome applies them (docs/platform.md).',
   idealTitle: 'Ideal sensor (no errors)',
   idealProvenance: 'exact by construction: b = 0, M = I, no noise, no quantization.',
   exAllanTitle: 'Allan variance: 2 h static (virtual iPhone 4)',

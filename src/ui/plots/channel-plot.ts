@@ -16,7 +16,7 @@ export interface ChannelPlotLabels {
 /**
  * A session's six channels as two plots (accelerometer m/s², gyro °/s), each readable on its own
  * on a phone. On zoom the caller's `refine` supplies a new envelope for the visible range
- * (re-downsampling on zoom, PLATFORM_NOTES). Titles and the axis title come from `labels`.
+ * (re-downsampling on zoom, docs/platform.md). Titles and the axis title come from `labels`.
  */
 export async function plotChannels(
   el: HTMLElement,

@@ -1,6 +1,6 @@
 /**
  * Fixture builder: phyphox and Sensor Logger exports written from the layouts documented in
- * /work/shared/FORMATS.md (no real exports are committed). Seeded; fflate's zipSync.
+ * docs/formats.md (no real exports are committed). Seeded; fflate's zipSync.
  *
  * Truth (spec frame and sign, SI): a still phone with specific force TRUTH_ACC m/s² and a gyro
  * rate TRUTH_GYRO rad/s plus a slow sine on z (so interpolation has something to do), white
@@ -96,7 +96,7 @@ export function phyphoxCsv(kind: 'acc' | 'gyro' | 'linacc', s: Samples, o: Phyph
     if (miss.has(i)) cells[2] = platform === 'android' ? 'NaN' : '';
     lines.push(cells.join(sep));
   });
-  // Android ends with a newline, iOS does not (FORMATS.md)
+  // Android ends with a newline, iOS does not (docs/formats.md)
   return lines.join('\n') + (platform === 'android' ? '\n' : '');
 }
 

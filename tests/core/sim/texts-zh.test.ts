@@ -14,7 +14,7 @@ describe('presets and examples in Chinese', () => {
         const zh = inChinese(() => sayText(ct!));
         expect(zh).toMatch(/[\u4e00-\u9fff]/);
         // ids, units and the journal citation aside, no English sentence is left
-        expect(zh.replace(/iPhone|Educ\. Sci\.|PLATFORM_NOTES\.md|Allan|Chrome|MEMS|IMU/g, ''), `${p.name} ${field}`).not.toMatch(ENGLISH_RUN);
+        expect(zh.replace(/iPhone|Educ\. Sci\.|docs\/platform\.md|Allan|Chrome|MEMS|IMU/g, ''), `${p.name} ${field}`).not.toMatch(ENGLISH_RUN);
       }
     }
     const chrome = inChinese(() => sayText(presetText(getPreset('current-phone-chrome')!, 'provenance')!));

@@ -23,7 +23,7 @@ export const tCoreSim = defineMessages(SIM_TEXTS.en, {
     '（≈ 80 µg/√Hz，≈ 0.004 °/s/√Hz）；零偏、标度因数和安装误差为手机出厂标定后常见的量级' +
     '（数十 mg，约 0.1–0.5 °/s，0.1–1 %）。',
   chromeTitle: '典型的现代手机，Chrome 浏览器（0.1 m/s²、0.1 °/s 取整）',
-  chromeProvenance: '{base}取整步长与 Chrome 的处理一致（PLATFORM_NOTES.md）。',
+  chromeProvenance: '{base}取整步长与 Chrome 的处理一致（docs/platform.md）。',
   idealTitle: '理想传感器（无误差）',
   idealProvenance: '按构造精确：b = 0，M = I，无噪声，无量化。',
   exAllanTitle: '阿伦方差：静止 2 小时（虚拟 iPhone 4）',
