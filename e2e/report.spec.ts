@@ -123,7 +123,7 @@ test('lab reports: drift (prediction from the drift screen) and calibration (pre
   expect(Object.keys(czip)).toEqual(expect.arrayContaining([`${cstem}-parameters.csv`, `${cstem}-profile.json`, `${cstem}-session.csv`, 'report.html']));
   const profile = parseProfile(strFromU8(czip[`${cstem}-profile.json`]));
   expect(profile.accel.bias).toHaveLength(3);
-  expect(Math.abs(profile.gravity - 9.8)).toBeLessThan(0.1);
+  expect(Math.abs((profile.gravity ?? NaN) - 9.8)).toBeLessThan(0.1);
   expect(strFromU8(czip[`${cstem}-parameters.csv`]).split('\n').length).toBeGreaterThan(3);
   for (const n of Object.keys(czip).filter((x) => x.endsWith('.png'))) expect(isPng(czip[n]), n).toBe(true);
   expect(Object.keys(czip).filter((x) => x.endsWith('.png'))).toHaveLength(2);

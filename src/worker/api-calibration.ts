@@ -1,6 +1,8 @@
 import { calibrateFromRecording, type CalibrationResult } from '../core/calibration/estimate.ts';
 import { compensateColumns } from '../core/calibration/compensate.ts';
-import type { CalibrationProfile, Vec3 } from '../core/calibration/profile.ts';
+import { profileGravityMps2, type CalibrationProfile, type Vec3 } from '../core/calibration/profile.ts';
+import { normalGravity } from '../core/geo/wgs84.ts';
+import { degToRad } from '../core/units.ts';
 import { integrateRateDeg } from '../core/calibration/gyro-calibration.ts';
 import { lastStepByLabel } from '../core/calibration/segment-stats.ts';
 import { STATIC_LABELS, TURN_LABELS, stepDef } from '../core/calibration/wizard/steps.ts';
@@ -37,14 +39,19 @@ export const calibrationApi = {
     });
   },
 
-  compensationView(sessionId: string, profile: CalibrationProfile): Promise<WorkerResult<CompensationView>> {
-    return guarded(undefined, async () => compensationOf(await sessionRecording(sessionId), profile));
+  /**
+   * @param labGravityMps2 the lab's gravity, for a profile without its own (typed in from a data
+   *   sheet or the paper); default normal gravity at the session's simulated latitude, else 45°.
+   */
+  compensationView(sessionId: string, profile: CalibrationProfile, labGravityMps2?: number): Promise<WorkerResult<CompensationView>> {
+    return guarded(undefined, async () => compensationOf(await sessionRecording(sessionId), profile, labGravityMps2));
   },
 };
 
-function compensationOf(rec: Recording, profile: CalibrationProfile): CompensationView {
+function compensationOf(rec: Recording, profile: CalibrationProfile, labGravityMps2?: number): CompensationView {
   const steps = lastStepByLabel(rec.steps);
-  const g = profile.gravity;
+  const lat = Number(rec.meta.extra?.lat_deg);
+  const g = profileGravityMps2(profile, labGravityMps2 ?? normalGravity(degToRad(Number.isFinite(lat) ? lat : 45)));
   const acc = compensateColumns(rec.accMps2, profile.accel);
   const gyro = compensateColumns(rec.gyroDps, profile.gyro);
   const mean = (cols: readonly ArrayLike<number>[], a: number, b: number): Vec3 =>

@@ -43,6 +43,8 @@ export interface SensorParams {
 }
 
 export interface CalibrationResult extends CalibrationProfile {
+  /** The local gravity the estimation used, m/s² (always present in an estimate). */
+  gravity: number;
   accel_params: SensorParams & { bias_mps2: Vec3; bias_mgal: Vec3; bias_sd_mps2: Vec3; bias_sd_mgal: Vec3 };
   gyro_params: SensorParams & { bias_dps: Vec3; bias_dph: Vec3; bias_sd_dps: Vec3; bias_sd_dph: Vec3 };
   quality: {

@@ -37,14 +37,18 @@ export function validateProfile(v: unknown, file?: string): CalibrationProfile {
   if (o.version !== undefined && o.version !== 1) fail('version', 'versionWrong', { got: String(JSON.stringify(o.version)) });
   const accel = sensorModel(o.accel, 'accel', fail);
   const gyro = sensorModel(o.gyro, 'gyro', fail);
+  // gravity is optional (a profile typed in from a data sheet or the paper has none); when given
+  // it must be a local gravity
   const gravity = o.gravity;
-  if (typeof gravity !== 'number' || !Number.isFinite(gravity) || gravity < 9.7 || gravity > 9.9) {
+  if (gravity !== undefined && (typeof gravity !== 'number' || !Number.isFinite(gravity) || gravity < 9.7 || gravity > 9.9)) {
     fail('gravity', 'gravityWrong');
   }
   for (const k of ['name', 'device'] as const) {
     if (o[k] !== undefined && typeof o[k] !== 'string') fail(k, 'mustBeString');
   }
-  return { ...o, format: 'inertial-lab-calibration', version: 1, accel, gyro, gravity: gravity as number };
+  const out: CalibrationProfile = { ...o, format: 'inertial-lab-calibration', version: 1, accel, gyro };
+  if (gravity !== undefined) out.gravity = gravity as number;
+  return out;
 }
 
 type Fail = (field: string, key: Parameters<typeof T>[0], params?: TextParams) => never;
@@ -111,6 +115,6 @@ export function profileParametersCsv(profile: CalibrationProfile): string {
       for (let j = 0; j < 3; j++) rows.push(`${sensor},matrix,${ax[i]}${ax[j]},${model.matrix[i][j]},1,${at(p.matrix_sd, i, j)}`);
     }
   }
-  rows.push(`both,gravity,,${profile.gravity},m/s^2,`);
+  rows.push(`both,gravity,,${profile.gravity ?? ''},m/s^2,`);
   return rows.join('\n') + '\n';
 }

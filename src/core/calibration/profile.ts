@@ -24,10 +24,22 @@ export interface CalibrationProfile {
   createdEpochMs?: number;
   accel: SensorErrorModel;
   gyro: SensorErrorModel;
-  /** Local gravity used for the estimation, m/s². */
-  gravity: number;
+  /**
+   * Local gravity used for the estimation, m/s². Absent in a profile typed in from a data sheet
+   * or a paper (the built-in "iPhone 4 (the paper's Tables 4 and 5)"): compensation does not need
+   * it, and where a value is needed it is the lab's (`profileGravityMps2`).
+   */
+  gravity?: number;
   /** Derived and quality fields (ppm tables, uncertainties, residuals) are optional extras. */
   [extra: string]: unknown;
+}
+
+/**
+ * The gravity a profile stands for: its own `gravity` when it has one, else normal gravity at
+ * the lab's location (WGS-84, `labGravityMps2` from geo/wgs84.ts normalGravity).
+ */
+export function profileGravityMps2(profile: Pick<CalibrationProfile, 'gravity'>, labGravityMps2: number): number {
+  return typeof profile.gravity === 'number' && Number.isFinite(profile.gravity) ? profile.gravity : labGravityMps2;
 }
 
 export const IDENTITY3: Mat3 = [

@@ -5,9 +5,13 @@
  * 3–7, as printed, in the paper's units. This is data, not a model: conversions to SI live in
  * one place (`paper-units.ts`), and every screen, CSV and report that shows "the paper (iPhone 4)"
  * reads these constants. Lines marked *derived* are our arithmetic on the paper's numbers.
+ * Numbers only: the sentences (the units reading, the drift reasons, Table 7's course text) are
+ * CoreTexts in texts.ts, named here by their keys.
  */
 import type { Mat3, Vec3 } from '../calibration/profile.ts';
+import type { PaperTextKey } from './texts.ts';
 
+/** The short citation (the same as PAPER_TEXTS('citation')). */
 export const PAPER_CITATION = 'Niu et al. 2015, Educ. Sci. 5, 26–46';
 
 /** Test conditions shared by the four example experiments. */
@@ -60,15 +64,8 @@ export const PAPER_TABLE3 = {
   gyro: { whiteNoiseDphPerRootHz: [94.2, 106.3, 123.1] as Vec3, biasInstabilityDph: null },
 } as const;
 
-/**
- * Which reading of Table 3's white-noise units we use and why (for the UI, one or two sentences
- * with the numbers; the Chinese is in the UI catalogue).
- */
-export const PAPER_UNITS_READING =
-  'Table 3 prints its white noise without the radical sign ("deg/ h", "m/s/ h"). Read as °/√h the ' +
-  'gyro values would be about 50× the L3G4200D data sheet (0.03 °/s/√Hz); read as °/h/√Hz, ' +
-  '94.2–123.1 °/h/√Hz = 0.026–0.034 °/s/√Hz, they agree with it and with the paper\'s remark that ' +
-  'they fit Table 1, so Inertial Lab uses °/h/√Hz and (m/s)/h/√Hz.';
+/** Which reading of Table 3's white-noise units we use and why: PAPER_TEXTS('unitsReading'). */
+export const PAPER_UNITS_READING_KEY: PaperTextKey = 'unitsReading';
 
 /** The 12 numbers of Tables 4 and 5: bias, scale factor and non-orthogonality (row = output axis). */
 export interface PaperSensorErrors {
@@ -139,23 +136,21 @@ export const PAPER_DRIFT = {
   raw: { velocityAboveMps: 10, positionOrderM: 1000 },
   compensated: { velocityBelowMps: 5, positionRangeM: [100, 200] as [number, number] },
   attitudeWithinDeg: 0.5,
-  /** The paper's three reasons for the drift left after compensation. */
-  reasons: ['instability of the errors (temperature)', 'sensor noise', 'attitude errors that project gravity into the horizontal channels'],
+  /** The paper's three reasons for the drift left after compensation (PAPER_TEXTS keys). */
+  reasons: ['reasonInstability', 'reasonNoise', 'reasonAttitude'] as readonly PaperTextKey[],
 } as const;
 
 /** Table 7 and Section 5: how the paper ran the course. */
 export const PAPER_COURSE = {
   /** Four courses of one day (6 class hours), each in two halves of 3 class hours. */
   classHoursPerCourse: 6,
-  courses: [
-    { id: 'allan', firstHalf: 'get familiar with the Allan package, draw the Allan plots', secondHalf: 'pick out the main error components and determine their parameters' },
-    { id: 'calibration', firstHalf: 'data collection', secondHalf: 'calculate the sensor errors' },
-    { id: 'leveling', firstHalf: 'data collection', secondHalf: 'calculate roll and pitch' },
-    { id: 'drift', firstHalf: 'collect IMU data and compensate the errors', secondHalf: 'compute attitude, velocity, position with raw and compensated data' },
-  ],
+  /** Objectives and halves are PAPER_TEXTS `courseObjectives_<id>`, `courseFirst_<id>`, `courseSecond_<id>`. */
+  courses: [{ id: 'allan' }, { id: 'calibration' }, { id: 'leveling' }, { id: 'drift' }] as const,
+  /** Each half of a course, class hours. */
+  classHoursPerHalf: 3,
   /** The Allan course's static data is recorded the night before. */
   allanRecordedNightBefore: true,
-  /** Section 5's four steps of every course. */
-  steps: ['contents, objectives, theory, terms', 'real-world scenarios', 'procedure, then students design and run the experiment', 'students predict the results before processing, then compare'],
+  /** Section 5's four steps of every course (PAPER_TEXTS keys). */
+  steps: ['step1', 'step2', 'step3', 'step4'] as readonly PaperTextKey[],
   students: 14,
 } as const;

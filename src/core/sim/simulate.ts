@@ -47,6 +47,8 @@ export interface NoiseTruth {
 }
 
 export interface SimTruth extends CalibrationProfile {
+  /** Normal gravity at the simulated site, m/s². */
+  gravity: number;
   noise: { accel: NoiseTruth; gyro: NoiseTruth; flicker_band_s: [number, number] };
   scenario: {
     name: ScenarioName;

@@ -1,6 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { parseProfile, profileParametersCsv, serializeProfile } from '../../../src/core/calibration/profile-io.ts';
 import { calibrateFromRecording } from '../../../src/core/calibration/estimate.ts';
+import { profileGravityMps2 } from '../../../src/core/calibration/profile.ts';
+import { normalGravity } from '../../../src/core/geo/wgs84.ts';
+import { degToRad } from '../../../src/core/units.ts';
 import { syntheticCalibration } from './synthetic.ts';
 
 const G = 9.80619;
@@ -44,6 +47,20 @@ describe('profile JSON', () => {
       expect((e as { field?: string; file?: string }).field).toBe('gravity');
       expect((e as { file?: string }).file).toBe('p.json');
     }
+  });
+
+  it('a profile without gravity (typed in from a data sheet or the paper) is accepted; the lab gives its gravity', () => {
+    const { gravity: _g, ...noGravity } = minimal;
+    const p = parseProfile(JSON.stringify(noGravity), 'typed.json');
+    expect(p.gravity).toBeUndefined();
+    expect('gravity' in p).toBe(false); // not written back as undefined/null
+    const lab = normalGravity(degToRad(30.53), 30); // Wuhan, WGS-84: 9.7934 m/s²
+    expect(lab).toBeCloseTo(9.7934, 3);
+    expect(profileGravityMps2(p, lab)).toBe(lab);
+    expect(profileGravityMps2(minimal, lab)).toBe(G); // its own gravity wins when it has one
+    expect(profileParametersCsv(p).trim().split('\n').pop()).toBe('both,gravity,,,m/s^2,');
+    // a gravity that is there must still be a local gravity
+    expect(() => parseProfile(JSON.stringify({ ...noGravity, gravity: 1 }), 'typed.json')).toThrow(/gravity must be the local gravity/);
   });
 
   it('parameter CSV: biases in both units, ppm terms and the matrices', () => {

@@ -8,6 +8,7 @@ import { SIM_TEXTS } from '../../../core/sim/texts.ts';
 import { COURSE_TEXTS } from '../../../core/course/texts.ts';
 import { WORKER_TEXTS } from '../../../worker/texts.ts';
 import { STILLNESS_TEXTS } from '../../../core/stillness/texts.ts';
+import { PAPER_TEXTS } from '../../../core/paper/texts.ts';
 import type { Catalogue } from '../i18n.ts';
 import { tCoreAllan } from './core-allan.ts';
 import { tCoreImport } from './core-import.ts';
@@ -19,6 +20,7 @@ import { tCoreSim } from './core-sim.ts';
 import { tCoreCourse } from './core-course.ts';
 import { tCoreWorker } from './core-worker.ts';
 import { tCoreStillness } from './core-stillness.ts';
+import { tCorePaper } from './core-paper.ts';
 
 /** Every core area's catalogue with its translations (one line per area). */
 export const CORE_TRANSLATIONS: readonly [{ readonly area: string }, { readonly catalogue: Catalogue<string> }][] = [
@@ -32,4 +34,5 @@ export const CORE_TRANSLATIONS: readonly [{ readonly area: string }, { readonly 
   [COURSE_TEXTS, tCoreCourse],
   [WORKER_TEXTS, tCoreWorker],
   [STILLNESS_TEXTS, tCoreStillness],
+  [PAPER_TEXTS, tCorePaper],
 ];
