@@ -47,8 +47,10 @@ export interface ScenarioParams {
   stillS?: number;
   /** Unlabelled transition between poses, s (default 4). */
   transitionS?: number;
-  /** static: the pose (default z_up). */
+  /** static / drift: the pose (default z_up; drift: DRIFT_POSE). */
   pose?: PoseSpec;
+  /** leveling: the still poses, in order (default LEVELING_POSES); steps pos1 … posN. */
+  poses?: readonly EulerDeg[];
   /** Heading for named poses, degrees (default 0: device y axis to north when level). */
   headingDeg?: number;
   /** handled: still time before and after the handling, s (default 10 and 20). */
@@ -142,20 +144,22 @@ function planSixPosition(p: ScenarioParams): ScenarioPlan {
 function planLeveling(p: ScenarioParams): ScenarioPlan {
   const holdS = p.holdS ?? 30;
   const trS = p.transitionS ?? 4;
-  const tl = new Timeline(poseDcm(LEVELING_POSES[0]));
+  const poses = p.poses ?? LEVELING_POSES;
+  if (poses.length === 0) throw new Error('leveling scenario needs at least one pose');
+  const tl = new Timeline(poseDcm(poses[0]));
   const b = new Builder(tl);
   tl.hold(1);
-  LEVELING_POSES.forEach((pose, i) => {
+  poses.forEach((pose, i) => {
     if (i > 0) tl.moveTo(poseDcm(pose), trS);
     b.labelled(`pos${i + 1}`, () => tl.hold(holdS));
   });
   tl.hold(1);
-  return { name: 'leveling', timeline: tl, steps: b.steps, durationS: tl.endS, description: `leveling: ${LEVELING_POSES.length} tilt poses × ${holdS} s` };
+  return { name: 'leveling', timeline: tl, steps: b.steps, durationS: tl.endS, description: `leveling: ${poses.length} tilt poses × ${holdS} s` };
 }
 
 function planDrift(p: ScenarioParams): ScenarioPlan {
   const durationS = p.durationS ?? 120;
-  const tl = new Timeline(poseDcm(DRIFT_POSE));
+  const tl = new Timeline(poseDcm(p.pose ?? DRIFT_POSE, p.headingDeg ?? 0));
   const b = new Builder(tl);
   b.labelled('drift', () => tl.hold(durationS));
   return { name: 'drift', timeline: tl, steps: b.steps, durationS, description: `drift test: ${durationS} s quasi-level` };

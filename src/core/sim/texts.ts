@@ -32,4 +32,21 @@ export const SIM_TEXTS = defineCoreTexts('sim', {
   exLevelingDescription: 'Six still poses with known roll and pitch (pos1 … pos6), 30 s each.',
   exDriftTitle: 'Drift test: 120 s still',
   exDriftDescription: 'Quasi-level, still for two minutes: integrate it and watch position and attitude drift.',
+  exPaperAllanTitle: 'The paper’s Allan test: 8 h static (iPhone 4, 100 Hz)',
+  exPaperAllanDescription:
+    'As in Niu et al. 2015: face up on a stable platform for 8 hours at 100 Hz, at the Wuhan lab’s latitude ' +
+    '(30.53° N), with the paper’s iPhone 4. Timestamps of the sensor’s own clock, as the paper’s logging app ' +
+    'wrote them (no browser late frames). 2.88 million samples, generated on this phone when you first open it.',
+  exPaperCalibrationTitle: 'The paper’s six-position calibration: 7 min per position, 2π turns',
+  exPaperCalibrationDescription:
+    'As in Niu et al. 2015: x, y and z up and down for 7 min each, then one full turn (2π) ccw and cw about ' +
+    'x, y and z; 100 Hz on the sensor’s own clock (no browser late frames), the paper’s iPhone 4 at the Wuhan lab.',
+  exPaperLevelingTitle: 'The paper’s initial leveling: roll 10°, 20°, 30°, 4 min each',
+  exPaperLevelingDescription:
+    'The three turntable tilts of Table 6: roll 10.0254°, 20.0254° and 30.0254° at pitch −0.3826°, 4 min each ' +
+    '(pos1 … pos3); 100 Hz on the sensor’s own clock (no browser late frames), the paper’s iPhone 4.',
+  exPaperDriftTitle: 'The paper’s drift test: 2 min static on a level platform',
+  exPaperDriftDescription:
+    'As in Niu et al. 2015: z up on a level platform (y axis north) for 2 min at 100 Hz on the sensor’s own ' +
+    'clock (no browser late frames): run the INS with raw and with compensated data and compare the drift.',
 });

@@ -85,8 +85,8 @@ describe('virtual phone', () => {
 });
 
 describe('examples', () => {
-  it('offers the four sessions lazily, generated from the seed', () => {
-    const ex = exampleSessions(7);
+  it('offers the four short sessions lazily, generated from the seed', () => {
+    const ex = exampleSessions(7).filter((e) => e.group === 'short');
     expect(ex.map((e) => e.scenario)).toEqual(['static', 'six-position', 'leveling', 'drift']);
     expect(ex[0].approxSamples).toBe(7200 * 60);
     const drift = ex[3].generate();

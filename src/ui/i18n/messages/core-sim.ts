@@ -34,4 +34,21 @@ export const tCoreSim = defineMessages(SIM_TEXTS.en, {
   exLevelingDescription: '六个已知横滚角和俯仰角的静止姿态（pos1 … pos6），每个 30 s。',
   exDriftTitle: '漂移测试：静止 120 s',
   exDriftDescription: '近似水平，静止两分钟：对其积分，观察位置和姿态的漂移。',
+  exPaperAllanTitle: '论文中的阿伦方差测试：静止 8 小时（iPhone 4，100 Hz）',
+  exPaperAllanDescription:
+    '与 Niu 等 2015 年的论文相同：屏幕朝上放在稳定的平台上 8 小时，100 Hz，位于武汉实验室的纬度（北纬 30.53°），' +
+    '使用论文中的 iPhone 4。时间戳来自传感器自身的时钟，与论文所用记录软件写出的一致（没有浏览器的迟到帧）。' +
+    '共 288 万个样本，在你第一次打开时于这台手机上生成。',
+  exPaperCalibrationTitle: '论文中的六位置标定：每个位置 7 分钟，含 2π 转动',
+  exPaperCalibrationDescription:
+    '与 Niu 等 2015 年的论文相同：x、y、z 轴分别朝上、朝下各 7 分钟，然后绕 x、y、z 轴逆时针和顺时针各转一整圈（2π）；' +
+    '100 Hz，传感器自身的时钟（没有浏览器的迟到帧），论文中的 iPhone 4，位于武汉实验室。',
+  exPaperLevelingTitle: '论文中的初始调平：横滚角 10°、20°、30°，各 4 分钟',
+  exPaperLevelingDescription:
+    '表 6 中转台的三个倾斜位置：俯仰角 −0.3826° 时横滚角为 10.0254°、20.0254° 和 30.0254°，各 4 分钟' +
+    '（pos1 … pos3）；100 Hz，传感器自身的时钟（没有浏览器的迟到帧），论文中的 iPhone 4。',
+  exPaperDriftTitle: '论文中的漂移测试：在水平平台上静止 2 分钟',
+  exPaperDriftDescription:
+    '与 Niu 等 2015 年的论文相同：z 轴朝上放在水平平台上（y 轴指北），静止 2 分钟，100 Hz，传感器自身的时钟' +
+    '（没有浏览器的迟到帧）：分别用原始数据和补偿后的数据进行惯导解算，比较漂移。',
 });
