@@ -76,3 +76,19 @@ test('a folder that is not an export is refused with a sentence naming it', asyn
   await expect(tid(page, 'import-error')).toContainText('Holiday photos: a folder that is neither a phyphox nor a Sensor Logger export (CSV files: list.csv)');
   await expect(tid(page, 'session-row')).toHaveCount(0);
 });
+
+test('a phyphox import keeps each sensor on its own clock through IndexedDB: the Allan test uses them', async ({ page }) => {
+  // gyro and accelerometer at 100 Hz, stamps 2.4 ms apart: the merged gyro is interpolated
+  await chooseFile(page, 'own clocks.zip', 'application/zip', Buffer.from(phyphoxZip({ durationS: 60, accHz: 100, gyroHz: 100 })));
+  await tid(page, 'import-save').click();
+  await tid(page, 'session-row').click();
+  await expect(tid(page, 'info-samples')).toBeVisible();
+  const sessionId = page.url().split('/').pop()!;
+  await page.goto(`./#/allan/${sessionId}`);
+  await expect(tid(page, 'allan-span-proposal')).toHaveAttribute('data-span-s', /\d/);
+  await tid(page, 'allan-run').click();
+  await tid(page, 'allan-guess-white_noise').click();
+  await expect(tid(page, 'allan-results-title')).toBeVisible({ timeout: 30_000 });
+  await expect(tid(page, 'allan-notes')).toContainText('analysed on their own clocks (100.000 Hz and 100.000 Hz)');
+  await expect(tid(page, 'allan-notes')).toContainText('Gyroscope: timestamps follow a 100.000 Hz clock');
+});
