@@ -15,6 +15,9 @@ import { comparisonTables, fmtDrift, seriesCsv, tableCsv, type StudentPrediction
 import { levelCsv, levelRows } from '../screens/leveling/results-table.ts';
 import { predictionRows, type PredictionRow } from './prediction-compare.ts';
 import { termName } from './terms.ts';
+import { allanPaperView, calibrationPaperView, driftPaperView, levelingPaperView, type PaperView } from '../paper/paper-model.ts';
+import { tPaper } from '../i18n/messages/paper.ts';
+import { withPaperColumn } from '../paper/paper-csv.ts';
 
 /**
  * The lab report as plain data (no DOM): which sections, tables, plots and files a report of
@@ -107,6 +110,11 @@ export function buildReportModel(result: LabResult, sessionName: string, predict
 
 type Parts = Pick<LabReportModel, 'sections' | 'plots' | 'csvFiles' | 'profileName'>;
 
+/** "The paper (iPhone 4)": the results screen's paper panel (paper-model.ts) as a report section. */
+function paperSection(lab: ReportLab, view: PaperView): ReportSection {
+  return { id: `${lab}-paper`, title: tPaper('panelTitle'), tables: view.tables, notes: view.notes };
+}
+
 const AXIS_LETTER = (a: string) => a.slice(-1);
 
 /** "0.1261 ± 0.0004": both to the decimal of the uncertainty's second significant digit. */
@@ -145,7 +153,7 @@ function allanParts(v: AllanSessionResult, stem: string): Parts {
         t('allanSpan', { from: fmt(r.axes[axes[0]].taus_s[0], 3), to: fmt(r.axes[axes[0]].taus_s[r.axes[axes[0]].taus_s.length - 1], 0) }),
         t('allanMissing', { acc: missing('acc'), gyro: missing('gyro') }),
       ],
-    }],
+    }, paperSection('allan', allanPaperView(r))],
     plots: [
       { key: 'allan-acc', title: t('plotAllanAcc'), file: `${stem}-acc.png` },
       { key: 'allan-gyro', title: t('plotAllanGyro'), file: `${stem}-gyro.png` },
@@ -201,7 +209,7 @@ function driftParts(v: DriftSessionResult, sessionName: string, stem: string, st
         t('driftStart', { lat: fmt(i.lat_deg, 3), h: fmt(i.height_m, 1), roll: fmt(i.roll_deg, 3), pitch: fmt(i.pitch_deg, 3), heading: fmt(i.heading_deg, 1) }),
         t('driftTruthZero'),
       ],
-    }],
+    }, paperSection('drift', driftPaperView(v))],
     plots: (['position', 'velocity', 'attitude'] as const).map((k) => ({ key: `drift-${k}`, title: t(DRIFT_PLOT[k]), file: `${stem}-${k}.png` })),
     csvFiles: [
       { name: `${stem}-series.csv`, text: seriesCsv(v, sessionName, student) },
@@ -238,7 +246,7 @@ function levelingParts(v: LevelSessionResult, stem: string): Parts {
       title: t('levelingTable'),
       tables: [{ id: 'leveling-angles', caption: t('levelingCaption'), head, rows: body }],
       notes: [t('levelingNote', { g: fmt(v.gravityMps2, 5), profile: profileLabel(v.profileName) ?? t('rawOnly') })],
-    }],
+    }, paperSection('leveling', levelingPaperView(v))],
     plots: [{ key: 'leveling-acc', title: t('plotLeveling'), file: `${stem}-acc.png` }],
     csvFiles: [{ name: `${stem}.csv`, text: levelCsv(v) }],
     profileName: profileLabel(v.profileName),
@@ -251,6 +259,7 @@ function calibrationParts(r: CalibrationResult, stem: string): Parts {
     sections: [
       section('accel', t('calibAccel')),
       section('gyro', t('calibGyro')),
+      paperSection('calibration', calibrationPaperView(r)),
       section('accel-matrix', t('calibAccelMatrix')),
       section('gyro-matrix', t('calibGyroMatrix')),
       { ...section('quality', t('calibQuality')), notes: r.warnings.map(sayText) },
@@ -259,7 +268,7 @@ function calibrationParts(r: CalibrationResult, stem: string): Parts {
       { key: 'calibration-acc', title: t('plotCalibAcc'), file: `${stem}-compensation-acc.png` },
       { key: 'calibration-gyro', title: t('plotCalibGyro'), file: `${stem}-compensation-gyro.png` },
     ],
-    csvFiles: [{ name: `${stem}-parameters.csv`, text: profileParametersCsv(r) }],
+    csvFiles: [{ name: `${stem}-parameters.csv`, text: withPaperColumn(profileParametersCsv(r)) }],
     profileName: null,
   };
 }

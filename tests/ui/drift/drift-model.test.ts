@@ -98,7 +98,8 @@ describe('drift screen model on the example drift session (simulated, known trut
   it('the table CSV parses back: compensated horizontal drift at 120 s is far below raw', () => {
     const text = tableCsv(res, 'Drift, "example"', student);
     const lines = text.trim().split('\n');
-    expect(lines.filter((l) => l.startsWith('#')).length).toBe(9);
+    expect(lines.filter((l) => l.startsWith('#')).length).toBe(10);
+    expect(lines).toContain(lines.find((l) => l.startsWith('# paper_iphone4_after_120_s: ')));
     const body = lines.filter((l) => !l.startsWith('#'));
     const header = body[0].split(',');
     expect(header.slice(0, 3)).toEqual(['t_s', 'evaluated_at_s', 'raw_horizontal_m']);

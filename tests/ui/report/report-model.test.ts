@@ -60,8 +60,8 @@ describe('report model: drift', () => {
   it('has the five comparison tables, three plots, two CSVs, and the prediction beside the raw INS', () => {
     const r = results.drift!;
     const m = buildReportModel(r, 'Drift test: 120 s still', pred('drift', { atS: 60, horizontalM: 250 }));
-    expect(m.sections.map((s) => s.id)).toEqual(['drift-tables']);
-    expect(tableIds(m)).toEqual(['drift-horizontal_m', 'drift-horizontal_speed_mps', 'drift-up_m', 'drift-tilt_deg', 'drift-heading_change_deg']);
+    expect(m.sections.map((s) => s.id)).toEqual(['drift-tables', 'drift-paper']);
+    expect(tableIds(m)).toEqual(['drift-horizontal_m', 'drift-horizontal_speed_mps', 'drift-up_m', 'drift-tilt_deg', 'drift-heading_change_deg', 'paper-drift']);
     const pos = m.sections[0].tables[0];
     expect(pos.head).toEqual(['t (s)', 'raw (m)', 'calibrated (m)', 'predicted (m)', 'noise 1σ (m)', 'yours (m)']);
     expect(pos.rows.map((row) => row[0])).toEqual(['30', '60', '120']);
@@ -90,7 +90,9 @@ describe('report model: drift', () => {
 describe('report model: calibration', () => {
   it("names the screen's parameter, matrix and quality tables, two plots and the parameters CSV", () => {
     const m = buildReportModel(results.calibration!, 'Six-position', null);
-    expect(m.sections.map((s) => s.builtin)).toEqual(['accel', 'gyro', 'accel-matrix', 'gyro-matrix', 'quality']);
+    expect(m.sections.map((s) => s.builtin)).toEqual(['accel', 'gyro', undefined, 'accel-matrix', 'gyro-matrix', 'quality']);
+    expect(m.sections[2].id).toBe('calibration-paper'); // Tables 4 and 5 beside the estimates
+    expect(tableIds(m)).toEqual(['paper-calib-acc', 'paper-calib-gyro']);
     expect(m.plots.map((p) => p.key)).toEqual(['calibration-acc', 'calibration-gyro']);
     expect(m.csvFiles).toHaveLength(1);
     expect(m.csvFiles[0].name).toBe('calibration-Six-position-parameters.csv');
@@ -113,7 +115,7 @@ describe('report model: leveling', () => {
     const r = results.leveling!;
     if (r.lab !== 'leveling') throw new Error('lab');
     const m = buildReportModel(r, 'lev', pred('leveling', { pos1RollDeg: 10, pos1PitchDeg: 0 }));
-    expect(tableIds(m)).toEqual(['leveling-angles']);
+    expect(tableIds(m)).toEqual(['leveling-angles', 'paper-leveling']);
     const t = m.sections[0].tables[0];
     expect(t.rows).toHaveLength(2 * r.value.steps.length);
     expect(t.rows[0][0]).toBe('pos1 φ');
@@ -131,7 +133,7 @@ describe('report model: allan', () => {
     const r = results.allan!;
     if (r.lab !== 'allan') throw new Error('lab');
     const m = buildReportModel(r, 'static 10 min', pred('allan', { shortTau: 'white_noise' }));
-    expect(tableIds(m)).toEqual(['allan-acc', 'allan-gyro']);
+    expect(tableIds(m)).toEqual(['allan-acc', 'allan-gyro', 'paper-allan-acc-n', 'paper-allan-acc-b', 'paper-allan-gyro-n', 'paper-allan-gyro-b']);
     const acc = m.sections[0].tables[0];
     expect(acc.rows.length).toBeGreaterThan(0);
     expect(acc.rows.every((row) => ['x', 'y', 'z'].includes(row[0]))).toBe(true);

@@ -8,6 +8,7 @@ import { ALLAN_TEXTS } from '../../../core/allan/texts.ts';
 import { isCoreText, type CoreText } from '../../../core/text.ts';
 import { sayText } from '../../i18n/core-text.ts';
 import { inEnglish } from './i18n-helpers.ts';
+import { ALLAN_PAPER_HEADER, allanPaperCells } from '../../paper/paper-csv.ts';
 
 /**
  * The Allan screen's tables and exports as plain data (no DOM): coefficient rows in the units
@@ -134,7 +135,8 @@ export function curvesCsv(result: AllanResult): string {
   return lines.join('\n') + '\n';
 }
 
-export const COEFFICIENTS_CSV_HEADER = ['axis', 'term', 'value', 'unit', 'tau_s', 'uncertainty', 'method', 'tau_min_s', 'tau_max_s', 'display_value', 'display_unit', 'note'];
+/** The measured columns, then the paper's Table 3 (paper-csv.ts: the paper (iPhone 4) beside every result). */
+export const COEFFICIENTS_CSV_HEADER = ['axis', 'term', 'value', 'unit', 'tau_s', 'uncertainty', 'method', 'tau_min_s', 'tau_max_s', 'display_value', 'display_unit', 'note', ...ALLAN_PAPER_HEADER];
 
 const quote = (s: string): string => (/[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s);
 
@@ -151,6 +153,7 @@ export function coefficientsCsv(result: AllanResult): string {
       const cells = c
         ? [r.axis, r.term, num(c.value), c.unit, num(c.tau_s), num(c.uncertainty), c.method, num(c.tau_range_s[0]), num(c.tau_range_s[1]), num(r.display[0]?.value), r.display[0]?.unit ?? '', '']
         : [r.axis, r.term, '', '', '', '', 'not identifiable', '', '', '', '', r.reason ?? ''];
+      cells.push(...allanPaperCells(r.axis, result.axes[r.axis], r.term));
       lines.push(cells.map(quote).join(','));
     }
   }

@@ -12,6 +12,8 @@ import { datasheetCard } from './datasheet-view.ts';
 import { notesCard, questionsCard, readingsCard, sentence } from './explain.ts';
 import { fill, userText } from './i18n-helpers.ts';
 import { guessLabel } from './prediction.ts';
+import { allanPaperView } from '../../paper/paper-model.ts';
+import { paperPanel } from '../../paper/paper-panel.ts';
 
 const sensorTitle = (s: Sensor): string => t(s === 'acc' ? 'sensorAcc' : 'sensorGyro');
 const SENSOR_UNIT: Record<Sensor, string> = { acc: 'm/s²', gyro: '°/s' };
@@ -72,6 +74,7 @@ export function renderAllanResults(box: HTMLElement, input: AllanResultsInput): 
     h('h3', {}, t('coefficients')),
     tableBox,
     exportsRow,
+    paperPanel(allanPaperView(r), 'allan-paper'),
     notesCard(r),
     datasheetCard(r, value.truth),
     readingsCard(),

@@ -16,6 +16,9 @@ import { sayFailure, sayText } from '../../i18n/core-text.ts';
 import { safeFileName, shareOrDownload } from '../../share.ts';
 import { accelTable, gyroTable, matrixTable, qualityTables } from './results-tables.ts';
 import { truthRecordKey } from './wizard-runner.ts';
+import { calibrationPaperView } from '../../paper/paper-model.ts';
+import { paperPanel } from '../../paper/paper-panel.ts';
+import { withPaperColumn } from '../../paper/paper-csv.ts';
 
 /** `#/calibration/:sessionId`: estimation in the worker, Tables 4/5, quality, save as profile, compensation. */
 export const calibrationResultsScreen: Screen = (root, ctx, params) => {
@@ -81,7 +84,7 @@ function renderResult(out: HTMLElement, ctx: AppContext, r: CalibrationResult, t
   } }, t('saveProfile'));
   const fileBase = name.value || sessionName;
   const exportJson = h('button', { testid: 'calib-export-json', onclick: () => void shareOrDownload(new Blob([serializeProfile({ ...r, name: name.value })], { type: 'application/json' }), safeFileName(fileBase, 'json')) }, t('exportJson'));
-  const exportCsv = h('button', { testid: 'calib-export-csv', onclick: () => void shareOrDownload(new Blob([profileParametersCsv(r)], { type: 'text/csv' }), safeFileName(`${fileBase} parameters`, 'csv')) }, t('parametersCsv'));
+  const exportCsv = h('button', { testid: 'calib-export-csv', onclick: () => void shareOrDownload(new Blob([withPaperColumn(profileParametersCsv(r))], { type: 'text/csv' }), safeFileName(`${fileBase} parameters`, 'csv')) }, t('parametersCsv'));
   const plots = h('div', { testid: 'calib-compensation' }, h('p', { class: 'muted' }, t('loadingPlots')));
   replaceChildren(out,
     warnings,
@@ -89,6 +92,7 @@ function renderResult(out: HTMLElement, ctx: AppContext, r: CalibrationResult, t
       h('div', { class: 'row', style: 'margin-top:.5rem' }, exportJson, exportCsv)),
     truth ? h('p', { class: 'notice ok', testid: 'calib-truth-note' }, t('truthNote')) : null,
     accelTable(r, truth), gyroTable(r, truth),
+    paperPanel(calibrationPaperView(r), 'calib-paper'),
     matrixTable(t('accelerometer'), r.accel.matrix, 'calib-acc-matrix'),
     matrixTable(t('gyroscope'), r.gyro.matrix, 'calib-gyro-matrix'),
     h('h3', {}, t('quality')), ...qualityTables(r),

@@ -3,6 +3,7 @@ import type { DriftPrediction, DriftSessionResult } from '../../../worker/api-dr
 import { tDrift as t, type DriftKey } from '../../i18n/messages/drift.ts';
 import { INS_TEXTS } from '../../../core/ins/texts.ts';
 import { sayText } from '../../i18n/core-text.ts';
+import { driftPaperMetadata } from '../../paper/paper-csv.ts';
 
 /**
  * Pure view model of the drift screen (no DOM): the comparison tables, the predicted curves'
@@ -147,6 +148,7 @@ export function csvMetadata(res: DriftSessionResult, sessionName: string, studen
     ['attitude_convention', ATTITUDE_CONVENTION],
     ['frame', 'positions east/north/up from the start, m; velocities ENU, m/s; truth is zero motion'],
     ['student_prediction', student ? `at ${student.atS} s: ${num(student.horizontalM) || '-'} m, ${num(student.speedMps) || '-'} m/s` : 'skipped'],
+    driftPaperMetadata(),
   ];
   return lines.map(([k, v]) => `# ${k}: ${v.replace(/[\r\n]+/g, ' ')}\n`).join('');
 }

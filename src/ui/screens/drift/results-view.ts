@@ -10,6 +10,8 @@ import type { DriftSessionResult } from '../../../worker/api-drift.ts';
 import {
   comparisonTables, dominantError, fmtDrift, resultNotes, seriesCsv, tableCsv, validPredictions, type QuantityTable, type StudentPrediction,
 } from './drift-model.ts';
+import { driftPaperView } from '../../paper/paper-model.ts';
+import { paperPanel } from '../../paper/paper-panel.ts';
 
 interface ResultsInput {
   res: DriftSessionResult;
@@ -30,6 +32,7 @@ export function renderResults(root: HTMLElement, x: ResultsInput): void {
     h('h3', {}, t('driftAtTitle')),
     h('p', { class: 'muted' }, t('truthIsZero')),
     ...comparisonTables(res, student).map((q) => tableCard(q, !!res.compensated)),
+    paperPanel(driftPaperView(res), 'drift-paper'),
     notesCard(res, x.holdHeight),
     plotsBox,
     questionsCard(res),

@@ -12,6 +12,8 @@ import { parseAngleInput } from './live-attitude.ts';
 import { questionsCard } from './questions.ts';
 import { levelResultsTable } from './results-view.ts';
 import { levelCsv } from './results-table.ts';
+import { levelingPaperView } from '../../paper/paper-model.ts';
+import { paperPanel } from '../../paper/paper-panel.ts';
 import { tLeveling as t } from '../../i18n/messages/leveling.ts';
 import { fill, userText } from '../allan/i18n-helpers.ts';
 import { sayFailure, sayText } from '../../i18n/core-text.ts';
@@ -124,7 +126,7 @@ export const levelingResultsScreen: Screen = (root, ctx, params) => {
       return replaceChildren(out, h('div', { class: 'notice error', testid: 'level-error' }, sayFailure(res)));
     }
     current = res.value;
-    replaceChildren(out, renderMotion(res.value), levelResultsTable(res.value));
+    replaceChildren(out, renderMotion(res.value), levelResultsTable(res.value), paperPanel(levelingPaperView(res.value), 'level-paper'));
     out.dataset.state = res.value.motion.length ? 'moved' : 'still';
     out.dataset.from = span.fromS === undefined ? '' : String(span.fromS);
     renderExports();

@@ -1,6 +1,7 @@
 import type { LevelStepResult } from '../../../core/leveling/level-steps.ts';
 import type { LevelReference, LevelSessionResult } from '../../../worker/api-leveling.ts';
 import { tLeveling as t } from '../../i18n/messages/leveling.ts';
+import { LEVEL_PAPER_HEADER, levelPaperCells } from '../../paper/paper-csv.ts';
 
 /** One position of the results table (Table 6 of the paper), all angles in degrees. */
 export interface LevelRow {
@@ -79,6 +80,8 @@ export const CSV_HEADER = [
   'roll_error_raw_deg', 'pitch_error_raw_deg', 'roll_error_calibrated_deg', 'pitch_error_calibrated_deg',
   'roll_sd_deg', 'pitch_sd_deg', 'mean_acc_x_mps2', 'mean_acc_y_mps2', 'mean_acc_z_mps2',
   'gravity_mps2', 'calibration', 'pitch_clamped', 'roll_degenerate', 'quantization_floor',
+  // the paper's Table 6, row by row beside the student's positions (paper-csv.ts)
+  ...LEVEL_PAPER_HEADER,
 ] as const;
 
 /** Full double precision, '.' decimal mark (String(number) is locale-free); blank = none. */
@@ -86,10 +89,14 @@ const num = (v: number | null): string => (v === null || !Number.isFinite(v) ? '
 
 const quote = (s: string): string => (/[",\n\r]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s);
 
-/** The results table as CSV: one row per position, units in the column names. */
+/**
+ * The results table as CSV: one row per position, units in the column names; the paper's
+ * Table 6 row by row in the last columns (rows of the paper past the student's have only those).
+ */
 export function levelCsv(result: LevelSessionResult): string {
   const lines = [CSV_HEADER.join(',')];
-  for (const r of levelRows(result)) {
+  const rows = levelRows(result);
+  rows.forEach((r, i) => {
     lines.push([
       quote(r.label), String(r.samples), num(r.startS), num(r.endS),
       num(r.rollRawDeg), num(r.pitchRawDeg), num(r.rollCalDeg), num(r.pitchCalDeg),
@@ -98,8 +105,11 @@ export function levelCsv(result: LevelSessionResult): string {
       num(r.rollSdDeg), num(r.pitchSdDeg), ...r.meanAccMps2.map(num),
       num(result.gravityMps2), quote(result.profileName ?? ''),
       String(r.pitchClamped), String(r.rollDegenerate), String(r.quantizationFloor),
+      ...levelPaperCells(i),
     ].join(','));
-  }
+  });
+  const own = CSV_HEADER.length - LEVEL_PAPER_HEADER.length;
+  for (let i = rows.length; levelPaperCells(i)[0] !== ''; i++) lines.push([...Array<string>(own).fill(''), ...levelPaperCells(i)].join(','));
   return `${lines.join('\n')}\n`;
 }
 
