@@ -80,6 +80,29 @@ export async function appendChunk(
   return s;
 }
 
+/**
+ * Append several chunks of one session in one transaction (relaxed durability), with the
+ * session's running totals: a generated session (an example) is written a minute at a time.
+ */
+export async function appendChunks(db: LabDatabase, sessionId: string, chunks: ChunkRecord[], updatedEpochMs: number): Promise<SessionRecord> {
+  const tx = db.transaction(['sessions', 'chunks'], 'readwrite', { durability: 'relaxed' });
+  const sessions = tx.objectStore('sessions');
+  const s = await sessions.get(sessionId);
+  if (!s) {
+    tx.abort();
+    throw new Error(`appendChunks: no session ${sessionId}`);
+  }
+  const store = tx.objectStore('chunks');
+  const writes: Promise<unknown>[] = [];
+  for (const c of chunks) {
+    addChunkTotals(s, c);
+    writes.push(store.put(c));
+  }
+  s.updatedEpochMs = updatedEpochMs;
+  await Promise.all([...writes, sessions.put(s), tx.done]);
+  return s;
+}
+
 /** Final strict write when recording stops. */
 export async function closeSession(
   db: LabDatabase,

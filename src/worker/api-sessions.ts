@@ -5,12 +5,14 @@ import { channelColumns, type Recording } from '../core/recording/recording.ts';
 import { summarizeRecording, type RecordingSummary } from '../core/recording/summary.ts';
 import { labDb } from '../storage/db.ts';
 import type { ExperimentKind, SessionRecord } from '../storage/schema.ts';
-import { readRecording, saveRecordingAsSession } from '../storage/session-store.ts';
+import { appendChunks, closeSession, createSession, deleteSession, readRecording, saveRecordingAsSession } from '../storage/session-store.ts';
+import { CHUNK_SPAN_S, packChunk } from '../storage/chunks.ts';
+import type { ChunkRecord } from '../storage/schema.ts';
 import { cancelJob, checkCancelled, yieldToEvents } from './jobs.ts';
 import { guarded, type ProgressFn, type WorkerResult } from './result.ts';
 import { profileById } from './profiles.ts';
 import { compensateRecording } from '../core/calibration/compensate.ts';
-import { exampleSessions } from '../core/sim/examples.ts';
+import { exampleSessions, type ExampleSession } from '../core/sim/examples.ts';
 import type { ScenarioName } from '../core/sim/scenarios.ts';
 import { DataError } from '../core/errors.ts';
 import { WORKER_TEXTS as T } from './texts.ts';
@@ -75,9 +77,14 @@ export const sessionsApi = {
     });
   },
 
-  /** `words`: each example's name and notes in the UI's language, by example id (English otherwise). */
-  addExampleSessions(nowEpochMs: number, jobId: number, onProgress: ProgressFn, words: ExampleWords = {}): Promise<WorkerResult<SessionRecord[]>> {
-    return guarded(jobId, () => addExamples(nowEpochMs, jobId, onProgress, words));
+  /**
+   * Generate and store example sessions: by default the first-start batch (the short examples);
+   * with `ids`, those examples (the paper's are generated one at a time, when first opened).
+   * Returns the stored session of each requested example (already complete ones are not made
+   * again). `words`: each example's name and notes in the UI's language, by example id.
+   */
+  addExampleSessions(nowEpochMs: number, jobId: number, onProgress: ProgressFn, words: ExampleWords = {}, ids?: string[]): Promise<WorkerResult<SessionRecord[]>> {
+    return guarded(jobId, () => addExamples(nowEpochMs, jobId, onProgress, words, ids));
   },
 
   /**
@@ -151,40 +158,105 @@ const EXAMPLE_KIND: Record<ScenarioName, ExperimentKind> = {
 /** Names and notes of the example sessions in the UI's language, by example id. */
 export type ExampleWords = Record<string, { name: string; notes: string }>;
 
-async function addExamples(nowEpochMs: number, jobId: number, onProgress: ProgressFn, words: ExampleWords): Promise<SessionRecord[]> {
+async function addExamples(nowEpochMs: number, jobId: number, onProgress: ProgressFn, words: ExampleWords, ids?: string[]): Promise<SessionRecord[]> {
   const db = await labDb();
-  const existing = new Set((await db.getAll('sessions')).map((s) => s.meta.extra?.example_id).filter(Boolean));
-  const todo = exampleSessions().filter((e) => !existing.has(e.id));
+  const wanted = exampleSessions().filter((e) => (ids ? ids.includes(e.id) : !e.onDemand));
+  const stored = new Map<string, SessionRecord>();
+  for (const s of await db.getAll('sessions')) {
+    const exId = s.meta.extra?.example_id;
+    if (!exId || !wanted.some((e) => e.id === exId)) continue;
+    // one cut off by a reload or a crash mid-generation is made again
+    if (s.status === 'complete') stored.set(exId, s);
+    else await deleteSession(db, s.id);
+  }
+  const todo = wanted.filter((e) => !stored.has(e.id));
   const total = todo.reduce((n, e) => n + e.approxSamples, 0) || 1;
   let done = 0;
-  const saved: SessionRecord[] = [];
+  let made = 0;
   for (const ex of todo) {
     checkCancelled(jobId);
     onProgress(done / total, ex.title.text); // the UI says it in its language (exampleTitle)
     await yieldToEvents();
-    const { recording, truth } = ex.generate();
-    // stored data, like a name the student typed: in the language of the UI that made it
-    const name = words[ex.id]?.name || ex.title.text;
-    recording.meta = {
-      ...recording.meta,
-      name,
-      notes: words[ex.id]?.notes || ex.description.text,
-      extra: { ...recording.meta.extra, example_id: ex.id, truth: JSON.stringify(truth) },
-    };
-    const summary = summarizeRecording(recording);
-    saved.push(
-      await saveRecordingAsSession(db, recording, {
-        name,
-        kind: EXAMPLE_KIND[ex.scenario],
-        createdEpochMs: nowEpochMs + saved.length,
-        sampleRateHz: summary.sample_rate_hz,
-        quantization: Object.fromEntries(Object.entries(summary.quantization).map(([k, q]) => [k, q.step])),
-      }),
-    );
+    const session = await storeExample(db, ex, nowEpochMs + made++, words[ex.id], jobId, (n) => onProgress(Math.min(1, (done + n) / total), ex.title.text));
+    stored.set(ex.id, session);
     done += ex.approxSamples;
   }
   onProgress(1, 'done');
-  return saved;
+  return wanted.map((e) => stored.get(e.id)!).filter(Boolean);
+}
+
+/** Chunks per transaction while an example is stored (about a minute of samples). */
+const EXAMPLE_CHUNKS_PER_WRITE = 60;
+/** Samples kept for the session's summary (rate and rounding step; the detector reads 20 000). */
+const SUMMARY_SAMPLES = 20_000;
+
+/**
+ * Simulate one example and store it as it is made, in the storage's ~1 s chunks, a minute per
+ * transaction: the worker never holds the whole session (8 h at 100 Hz would be ≈ 160 MB as one
+ * Float64 recording, ≈ 80 MB as stored chunks). The session is 'recording' until its last chunk
+ * is written; cancelled or failed, it is deleted. The simulator's truth goes into the metadata so
+ * analyses can be checked.
+ */
+async function storeExample(
+  db: Awaited<ReturnType<typeof labDb>>,
+  ex: ExampleSession,
+  createdEpochMs: number,
+  word: { name: string; notes: string } | undefined,
+  jobId: number,
+  onSamples: (n: number) => void,
+): Promise<SessionRecord> {
+  const sim = ex.chunked();
+  // stored data, like a name the student typed: in the language of the UI that made it
+  const name = word?.name || ex.title.text;
+  const meta: Recording['meta'] = {
+    ...sim.head.meta,
+    name,
+    notes: word?.notes || ex.description.text,
+    extra: { ...sim.head.meta.extra, example_id: ex.id, example_group: ex.group, truth: JSON.stringify(sim.truth) },
+  };
+  const session = await createSession(db, { name, kind: EXAMPLE_KIND[ex.scenario], meta, createdEpochMs, steps: sim.head.steps, gaps: sim.head.gaps });
+  try {
+    const perChunk = Math.max(1, Math.round((ex.options.rateHz ?? 60) * CHUNK_SPAN_S));
+    const keep = Math.min(SUMMARY_SAMPLES, sim.maxSamples);
+    const prefix = { timeS: new Float64Array(keep), cols: Array.from({ length: 6 }, () => new Float64Array(keep)) };
+    let kept = 0;
+    let seq = 0;
+    let samples = 0;
+    let batch: ChunkRecord[] = [];
+    for (;;) {
+      const piece = sim.next(perChunk);
+      if (piece) {
+        const { timeS, acc, gyro } = piece.buffers;
+        const channels = [...acc, ...gyro];
+        batch.push(packChunk(session.id, seq++, timeS, channels, 0, piece.n));
+        for (let i = 0; i < piece.n && kept < keep; i++, kept++) {
+          prefix.timeS[kept] = timeS[i];
+          for (let c = 0; c < 6; c++) prefix.cols[c][kept] = channels[c][i];
+        }
+        samples += piece.n;
+      }
+      if (batch.length >= EXAMPLE_CHUNKS_PER_WRITE || (!piece && batch.length > 0)) {
+        await appendChunks(db, session.id, batch, createdEpochMs);
+        batch = [];
+        onSamples(samples);
+        checkCancelled(jobId);
+        await yieldToEvents();
+      }
+      if (!piece) break;
+    }
+    const c = prefix.cols.map((col) => col.subarray(0, kept));
+    const summary = summarizeRecording({
+      timeS: prefix.timeS.subarray(0, kept), accMps2: [c[0], c[1], c[2]], gyroDps: [c[3], c[4], c[5]], steps: [], gaps: [], meta,
+    });
+    return await closeSession(db, session.id, {
+      updatedEpochMs: createdEpochMs,
+      sampleRateHz: summary.sample_rate_hz,
+      quantization: Object.fromEntries(Object.entries(summary.quantization).map(([k, q]) => [k, q.step])),
+    });
+  } catch (e) {
+    await deleteSession(db, session.id).catch(() => undefined);
+    throw e;
+  }
 }
 
 const SLICE_BYTES = 1 << 20;

@@ -6,6 +6,7 @@ import { tHome as t } from '../i18n/messages/home.ts';
 import { sayFailure, sayText } from '../i18n/core-text.ts';
 import { exampleSessions, exampleTitle } from '../../core/sim/examples.ts';
 import { guidesCard } from '../guides/link.ts';
+import { tPaperExamples } from '../i18n/messages/paper-examples.ts';
 
 const EXPERIMENTS = [
   { n: 1, title: 'exp1Title', what: 'exp1What', href: '#/allan', testid: 'exp-allan' },
@@ -32,6 +33,8 @@ export const homeScreen: Screen = (root, ctx) => {
       h('a', { class: 'card', href: e.href, testid: e.testid },
         h('strong', {}, `${e.n}. ${t(e.title)}`), h('div', { class: 'muted' }, t(e.what)))),
     guidesCard(),
+    h('a', { class: 'card', href: '#/sessions', testid: 'home-paper-examples' },
+      h('strong', {}, tPaperExamples('homeCard')), h('div', { class: 'muted' }, tPaperExamples('homeCardText'))),
     h('div', { class: 'row' },
       h('a', { class: 'button primary grow', href: '#/record', testid: 'home-record' }, t('record')),
       h('a', { class: 'button grow', href: '#/sessions' }, t('sessions'))),

@@ -6,10 +6,12 @@ import { runImport } from './import-panel.ts';
 import { formatDateTime } from '../i18n/i18n.ts';
 import { tSessions as t } from '../i18n/messages/sessions.ts';
 import { kindLabel, statusLabel } from '../components/labels.ts';
+import { paperExamplesPanel } from '../components/paper-examples.ts';
 
 /** Sessions list: name, kind, date, duration, rate, size; storage use; import a file. */
 export const sessionsScreen: Screen = (root, ctx) => {
   const list = h('div', { testid: 'session-list' });
+  const paper = paperExamplesPanel(ctx, () => void refresh());
   const storage = h('p', { class: 'muted', testid: 'storage-estimate' });
   const importStatus = h('div', { testid: 'import-status', role: 'status' });
   // one ZIP/CSV, or several files of one export at once; a second picker takes a whole folder
@@ -65,6 +67,8 @@ export const sessionsScreen: Screen = (root, ctx) => {
       h('label', { class: 'button grow', for: 'import-folder', style: 'margin:0' }, t('importFolder')), folderInput),
     h('p', { class: 'muted' }, t('importFormats')),
     importStatus, list, storage,
+    paper.el,
   );
   void refresh();
+  return paper.stop;
 };
