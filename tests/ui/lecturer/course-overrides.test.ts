@@ -14,18 +14,20 @@ import { syntheticRecording } from '../../core/allan/synthetic-imu.ts';
 const settings = (patch: Partial<LabSettings> = {}): LabSettings => ({ ...structuredClone(DEFAULT_SETTINGS), ...patch });
 
 describe('course from the settings and back', () => {
-  it('the lecturer form starts from this phone’s settings and is a valid course', () => {
+  it('the lecturer form starts from the course as the paper ran it, at this phone’s lab location, and is a valid course', () => {
     const c = courseFromSettings(settings({ latDeg: 30.5, heightM: 30, calibrationStaticS: 7 }), 'Week 1');
     const v = validateCourse(c) as Course;
     expect(v).toEqual(c);
     expect(c.lab).toEqual({ latDeg: 30.5, heightM: 30 });
-    expect(c.durations.calibrationStaticS).toBe(7);
+    // Table 7 / the paper's protocols: 8 h Allan record the night before, 7 min per pose, 4 min per tilt, 2 min drift
+    expect(c.durations).toEqual({ allanMinS: 8 * 3600, calibrationStaticS: 420, levelingAverageS: 240, driftS: 120 });
     expect(c.thresholds.poseToleranceDeg).toBe(DEFAULT_WIZARD_CONFIG.poseToleranceDeg);
     expect(c.allowedPresets).toEqual([...PRESET_NAMES]);
   });
 
   it('applying a course patches lat, height, gravity, static time, language and stores the course', () => {
     const c = courseFromSettings(settings({ latDeg: 30.5, heightM: 30, calibrationStaticS: 5 }), 'Week 1');
+    c.durations.calibrationStaticS = 5;
     c.language = 'zh-CN';
     const decoded = decodeCourseLink(encodeCourseLink(c)) as Course;
     const patch = settingsFromCourse(decoded);
@@ -52,7 +54,7 @@ describe('courseOverrides', () => {
     const w = createWizard(o.wizard).config;
     expect(w).toMatchObject({ staticDurationS: 12, stillAccSdMps2: 0.05, stillGyroSdDps: 0.3, poseToleranceDeg: 8, turnToleranceDeg: 20 });
     expect(w.countdownS).toBe(DEFAULT_WIZARD_CONFIG.countdownS); // untouched fields keep the defaults
-    expect(o).toMatchObject({ title: 'Week 2', allanMinS: 7200, levelingAverageS: 10, driftS: 120 });
+    expect(o).toMatchObject({ title: 'Week 2', allanMinS: 28800, levelingAverageS: 240, driftS: 120 });
     expect(presetAllowed(s, 'iphone4-paper')).toBe(true);
     expect(presetAllowed(s, 'ideal')).toBe(false);
   });

@@ -6,6 +6,7 @@ import { LEVELING_TEXTS } from '../../../core/leveling/texts.ts';
 import { INS_TEXTS } from '../../../core/ins/texts.ts';
 import { SIM_TEXTS } from '../../../core/sim/texts.ts';
 import { COURSE_TEXTS } from '../../../core/course/texts.ts';
+import { PAPER_COURSE_TEXTS } from '../../../core/course/paper/texts.ts';
 import { WORKER_TEXTS } from '../../../worker/texts.ts';
 import { STILLNESS_TEXTS } from '../../../core/stillness/texts.ts';
 import { PAPER_TEXTS } from '../../../core/paper/texts.ts';
@@ -18,6 +19,7 @@ import { tCoreLeveling } from './core-leveling.ts';
 import { tCoreIns } from './core-ins.ts';
 import { tCoreSim } from './core-sim.ts';
 import { tCoreCourse } from './core-course.ts';
+import { tCoreCoursePaper } from './core-course-paper.ts';
 import { tCoreWorker } from './core-worker.ts';
 import { tCoreStillness } from './core-stillness.ts';
 import { tCorePaper } from './core-paper.ts';
@@ -32,6 +34,7 @@ export const CORE_TRANSLATIONS: readonly [{ readonly area: string }, { readonly 
   [INS_TEXTS, tCoreIns],
   [SIM_TEXTS, tCoreSim],
   [COURSE_TEXTS, tCoreCourse],
+  [PAPER_COURSE_TEXTS, tCoreCoursePaper],
   [WORKER_TEXTS, tCoreWorker],
   [STILLNESS_TEXTS, tCoreStillness],
   [PAPER_TEXTS, tCorePaper],

@@ -2,6 +2,7 @@ import type { WizardConfig } from '../../../core/calibration/wizard/machine.ts';
 import { DEFAULT_WIZARD_CONFIG } from '../../../core/calibration/wizard/machine.ts';
 import { COURSE_FORMAT, COURSE_VERSION, type Course } from '../../../core/course/course-setup.ts';
 import { PRESET_NAMES } from '../../../core/sim/presets.ts';
+import { PAPER_COURSE_DURATIONS } from '../../../core/course/paper-course.ts';
 import type { LabSettings } from '../../../storage/settings-store.ts';
 
 /**
@@ -47,15 +48,19 @@ export function presetAllowed(settings: Pick<LabSettings, 'course'>, presetName:
   return courseOverrides(settings).allowedPresets.includes(presetName);
 }
 
-/** Defaults of the lecturer's form: the applied course if any, else the current settings. */
-export function courseFromSettings(s: LabSettings, title: string): Course {
+/**
+ * Defaults of the lecturer's form: the applied course if any, else the course as the paper ran
+ * it (Table 7: 8 h Allan record the night before, 7 min per pose, 4 min per tilt, 2 min drift;
+ * `notes` its plan) at this phone's lab location.
+ */
+export function courseFromSettings(s: LabSettings, title: string, notes?: string): Course {
   if (s.course) return structuredClone(s.course);
   const course: Course = {
     format: COURSE_FORMAT,
     version: COURSE_VERSION,
     title,
     lab: { latDeg: s.latDeg, heightM: s.heightM },
-    durations: { allanMinS: 7200, calibrationStaticS: s.calibrationStaticS, levelingAverageS: 10, driftS: 120 },
+    durations: { ...PAPER_COURSE_DURATIONS },
     thresholds: {
       stillAccSdMps2: DEFAULT_WIZARD_CONFIG.stillAccSdMps2,
       stillGyroSdDps: DEFAULT_WIZARD_CONFIG.stillGyroSdDps,
@@ -65,6 +70,7 @@ export function courseFromSettings(s: LabSettings, title: string): Course {
     allowedPresets: [...PRESET_NAMES],
   };
   if (s.gravityMps2) course.lab.gravityMps2 = s.gravityMps2;
+  if (notes?.trim()) course.notes = notes;
   return course;
 }
 

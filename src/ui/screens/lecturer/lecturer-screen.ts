@@ -7,6 +7,8 @@ import { safeFileName, shareOrDownload } from '../../share.ts';
 import { courseForm, fieldLabel } from './course-form.ts';
 import { courseFromSettings } from './course-overrides.ts';
 import { sayText } from '../../i18n/core-text.ts';
+import { PAPER_COURSE_TEXTS, paperCourseNotes } from '../../../core/course/paper-course.ts';
+import { paperCourseCard } from './paper-course-card.ts';
 
 /** The link students open: this app's address with `#/course?c=<encoded>`. */
 export function courseLinkUrl(course: Course, base = location.href): string {
@@ -17,7 +19,8 @@ export function courseLinkUrl(course: Course, base = location.href): string {
 
 /** #/lecturer: prepare a course setup (prefilled from this phone), share it as a link or a file. */
 export const lecturerScreen: Screen = (root, ctx) => {
-  const start = courseFromSettings(ctx.settings, t('defaultTitle'));
+  // without an applied course: the course as the paper ran it (Table 7), its plan as the notes
+  const start = courseFromSettings(ctx.settings, sayText(PAPER_COURSE_TEXTS('title')), paperCourseNotes(sayText));
   const form = courseForm(start);
   const problem = h('div', { role: 'alert', testid: 'lecturer-problem' });
   const output = h('div', { testid: 'lecturer-output', 'aria-live': 'polite' });
@@ -63,6 +66,7 @@ export const lecturerScreen: Screen = (root, ctx) => {
   root.append(
     h('h2', {}, t('title')),
     h('p', {}, t('intro')),
+    paperCourseCard(),
     h('div', { class: 'card' },
       h('h3', {}, t('setupHeading')),
       h('p', { class: 'muted' }, ctx.settings.course ? t('prefilledCourse', { title: ctx.settings.course.title }) : t('prefilled')),

@@ -1,0 +1,38 @@
+import { PAPER_COURSE_TEXTS } from '../../../core/course/paper/texts.ts';
+import { defineMessages } from '../i18n.ts';
+
+/** The course as the paper ran it (Table 7, Section 5), in Chinese (src/core/course/paper-course.ts). */
+export const tCoreCoursePaper = defineMessages(PAPER_COURSE_TEXTS.en, {
+  title: '惯性导航实验：四次课，每次一天（参照 Niu 等 2015 年的论文）',
+  heading: '论文中的课程安排（Niu 等 2015，表 7）',
+  intro: '四次课，每次一天：6 个学时，分为前后两段，各 3 个学时。',
+  allanTitle: '阿伦方差测试',
+  allanObjectives: '阿伦方差方法的原理；辨识随机误差项及其参数。',
+  allanFirst: '熟悉阿伦方差分析，画出阿伦方差曲线。',
+  allanSecond: '找出主要的误差成分并确定其参数。',
+  allanBefore: '为节省课堂时间，8 小时的静态数据在前一天晚上记录。',
+  calibrationTitle: '标定实验',
+  calibrationObjectives: '传感器误差模型和补偿模型；用六位置法标定确定性误差。',
+  calibrationFirst: '数据采集：各轴朝上、朝下各 7 分钟，然后绕 x、y、z 轴转动 2π。',
+  calibrationSecond: '计算传感器误差。',
+  levelingTitle: '初始调平',
+  levelingObjectives: '调平算法；姿态角。',
+  levelingFirst: '数据采集：倾斜 10°、20°、30° 三个位置，各 4 分钟。',
+  levelingSecond: '计算横滚角和俯仰角。',
+  driftTitle: '漂移特性测试',
+  driftObjectives: 'IMU 误差补偿的效果；惯导解算；漂移特性。',
+  driftFirst: '采集 2 分钟的静态数据并补偿误差。',
+  driftSecond: '分别用原始数据和补偿后的数据计算姿态、速度和位置。',
+  stepsHeading: '每次课的四个步骤（第 5 节）',
+  step1: '内容、目标、理论和术语。',
+  step2: '实际应用场景（例如噪声参数如何影响 GNSS/INS 组合导航系统）。',
+  step3: '实验步骤；然后学生在教师指导下设计并完成实验。',
+  step4: '学生在处理数据之前预测结果，然后进行比较。',
+  columnCourse: '课程（1 天）',
+  columnObjectives: '目标',
+  columnFirst: '前 3 个学时',
+  columnSecond: '后 3 个学时',
+  notesDay: '第 {n} 天：{title}。{objectives}前 3 个学时：{first}后 3 个学时：{second}',
+  notesSteps: '每次课分四个步骤：1. {s1} 2. {s2} 3. {s3} 4. {s4}',
+  notesIntro: '参照 Niu 等 2015 年论文的课程安排（表 7）：四次课，每次一天，各 6 个学时。',
+});
