@@ -35,7 +35,7 @@ export function renderGuideHtml(guide: Guide, lang: Lang): string {
     section('pitfalls', ui.pitfalls, `<ul class="guide-pitfalls">${g.pitfalls.map((p) =>
       `<li><strong>${inline(p.title)}</strong> ${inline(p.text)}</li>`).join('')}</ul>`),
     section('questions', ui.questions, `<ol class="guide-questions">${g.questions.map((q) =>
-      `<li><p>${inline(q.q)}</p>${q.hint ? `<details><summary>${escapeHtml(ui.hint)}</summary><p>${inline(q.hint)}</p></details>` : ''}</li>`).join('')}</ol>`),
+      `<li${q.paper ? ' class="paper-question" data-testid="guide-paper-question"' : ''}>${q.paper ? `<p class="badge paper-badge">${escapeHtml(ui.paperQuestion)}</p>` : ''}<p>${inline(q.q)}</p>${q.hint ? `<details><summary>${escapeHtml(ui.hint)}</summary><p>${inline(q.hint)}</p></details>` : ''}</li>`).join('')}</ol>`),
     '</article>',
   ].join('');
 }

@@ -46,6 +46,8 @@ export interface Pitfall {
 export interface Question {
   q: string;
   hint?: string;
+  /** One of the reference paper's own guiding questions (Niu et al. 2015, Section 5); marked so. */
+  paper?: boolean;
 }
 
 /** One guide in one language. */
@@ -88,6 +90,8 @@ export interface GuideUiText {
   pitfalls: string;
   questions: string;
   hint: string;
+  /** The mark on the paper's own questions. */
+  paperQuestion: string;
   openExperiment: string;
   allGuides: string;
   language: string;
