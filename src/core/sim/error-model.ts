@@ -36,6 +36,11 @@ export interface SensorModel {
   /** M = I + S + N, dimensionless. */
   matrix: Mat3;
   noise: AxisNoise;
+  /**
+   * 1σ of a bias that changes between switch-ons, u (optional; 0 or absent = off). Not applied
+   * by the generator: `forSession` draws it once per session from the seed and adds it to `bias`.
+   */
+  switchOnBiasSigma?: Vec3;
 }
 
 export interface ImuErrorModel {
@@ -158,6 +163,32 @@ export function createSensorErrors(
       }
     },
   };
+}
+
+/** The switch-on bias actually drawn for one session, per sensor, u (what `forSession` added). */
+export interface SwitchOnDraw {
+  accel: Vec3;
+  gyro: Vec3;
+}
+
+/**
+ * The error model of one switch-on (one simulated session): bias + a draw of N(0, σ²) per axis
+ * of `switchOnBiasSigma`, from `rng` (its own seeded stream, so the noise of the session does not
+ * change when the term is switched on). Without the term the model is returned unchanged.
+ */
+export function forSession(model: ImuErrorModel, rng: Rng): { model: ImuErrorModel; switchOn: SwitchOnDraw } {
+  const draw = (m: SensorModel): Vec3 => {
+    const s = m.switchOnBiasSigma ?? [0, 0, 0];
+    // always three draws per sensor (fixed order): the seed gives the same accel draw whatever the gyro's σ
+    const z: Vec3 = [rng.normal(), rng.normal(), rng.normal()];
+    return [s[0] * z[0] + 0, s[1] * z[1] + 0, s[2] * z[2] + 0]; // + 0: no −0 when σ = 0
+  };
+  const accel = draw(model.accel);
+  const gyro = draw(model.gyro);
+  const add = (m: SensorModel, d: Vec3): SensorModel => ({ ...m, bias: [m.bias[0] + d[0], m.bias[1] + d[1], m.bias[2] + d[2]] });
+  const on = (v: Vec3) => v.some((x) => x !== 0);
+  if (!on(accel) && !on(gyro)) return { model, switchOn: { accel, gyro } };
+  return { model: { ...model, accel: add(model.accel, accel), gyro: add(model.gyro, gyro) }, switchOn: { accel, gyro } };
 }
 
 /**

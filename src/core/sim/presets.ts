@@ -2,6 +2,9 @@ import type { Mat3, Vec3 } from '../calibration/profile.ts';
 import type { CoreText } from '../text.ts';
 import { SIM_TEXTS as T } from './texts.ts';
 import { dpsPerRootHzToDegPerRootH, microGPerRootHzToMpsPerRootH, type SimPreset } from './spec.ts';
+import { nonOrthMatrixPpm, PAPER_CONDITIONS, PAPER_TABLE3, PAPER_TABLE4, PAPER_TABLE5 } from '../paper/niu2015.ts';
+import { PAPER_RESOLUTION, PAPER_TABLE3_SI } from '../paper/paper-units.ts';
+import { FLICKER_FLOOR_FACTOR as FLOOR_FACTOR } from './flicker.ts';
 
 /**
  * Built-in sensor presets, in the paper's units (spec.ts). Plain objects: `getPreset(name)` returns
@@ -17,37 +20,59 @@ const offDiag = (xy: number, xz: number, yx: number, yz: number, zx: number, zy:
 
 const UNITS_NOTE = T('unitsNote').text;
 
+/** Gyro bias instability of iphone4-paper, °/h: our choice (the paper identifies none), see below. */
+export const IPHONE4_GYRO_B_DPH = 0.5;
+/** τ where the accelerometer's random-walk line K·√(τ/3) meets its floor 0.664·B (our choice, below), s. */
+export const ACCEL_RRW_MEETS_FLOOR_S = 2600;
+
 /**
- * iPhone 4. The paper's Tables 1, 3, 4 and 5 could not be retrieved while this was written, so
- * these are NOT the paper's numbers: they are phone-grade values of the order reported for
- * that generation of MEMS parts (noise densities of the kind given in the data sheets of the
- * STMicroelectronics LIS331DLH accelerometer and L3G4200D gyro that teardowns reported in the
- * iPhone 4: 218 µg/√Hz and 0.03 °/s/√Hz), with deterministic errors of typical phone size.
+ * iPhone 4 as tested in Niu et al. 2015 (/work/shared/reference/paper, niu2015.ts; units converted
+ * in paper/paper-units.ts):
+ * - deterministic errors exactly Tables 4 and 5 (mGal, ppm, °/h are the spec's own units);
+ * - white noise Table 3 read as °/h/√Hz and (m/s)/h/√Hz (the data-sheet reading, PAPER_TEXTS
+ *   'unitsReading'): ARW 1.57/1.77/2.05 °/√h, VRW 0.095/0.102/0.128 (m/s)/√h;
+ * - accelerometer bias instability Table 3 (25/30/35 mGal), over a flicker band reaching past
+ *   the 8-hour record's longest reliable τ (1–5000 s), so the floor is flat where the paper read it;
+ * - gyro bias instability 0.5 °/h: OUR choice, not the paper's (Table 3 identifies none, "no valley
+ *   bottom"). With N = 0.026 °/√s the white line meets a 0.664·0.5 °/h floor at τ ≈ 80 000 s, far
+ *   beyond what 8 h resolve, so an 8-hour record shows no valley, as the paper found;
+ * - accelerometer rate random walk K = 0.664·B·√(3 / 2600 s) per axis (34/41/47 mGal/√h): OUR choice.
+ *   The paper reads its accelerometer curves at their "valley bottoms" (≈ 30 mGal), so they turned
+ *   up within 8 h; Table 3 gives no K. With this K the random-walk line reaches the floor at
+ *   τ = 2600 s, the 8-hour record's longest reliable τ, so the valley shows; its bottom
+ *   (τ ≈ √3·N/K ≈ 500 s) lies ≈ 17 % above 0.664·B, as a real valley does;
+ * - no gyro rate random walk, no ramp (the paper identifies neither);
+ * - Table 1's resolution as quantization: 1 mg = 0.00980665 m/s² and 0.07 °/s per digit;
+ * - 100 Hz, the paper's logging app ("Sensor Data"): the default rate of this preset.
+ * Rounding adds white noise q²/12 per sample: +1.6 % to the accelerometer's N at 100 Hz (x axis),
+ * +0.3 % to the gyro's; Table 3's numbers are kept as the sensor's N.
  */
 export const IPHONE4_PAPER: SimPreset = {
   name: 'iphone4-paper',
   title: T('iphone4Title').text,
   provenance: T('iphone4Provenance').text,
   unitsNote: UNITS_NOTE,
+  rateHz: PAPER_CONDITIONS.rateHz,
+  flickerBand: { minTauS: 1, maxTauS: 5000 },
   accel: {
-    biasMgal: v3(-12000, 9000, 26000),
-    scalePpm: v3(7000, -4000, 11000),
-    nonOrthPpm: offDiag(3000, -2000, 1500, 2500, -3500, 1000),
-    vrwMpsPerRootH: v3(...([218, 218, 240].map(microGPerRootHzToMpsPerRootH) as Vec3)),
-    biasInstabilityMgal: v3(150, 150, 220),
-    rrwMgalPerRootH: v3(20, 20, 30),
+    biasMgal: [...PAPER_TABLE4.bias] as Vec3,
+    scalePpm: [...PAPER_TABLE4.scalePpm] as Vec3,
+    nonOrthPpm: nonOrthMatrixPpm(PAPER_TABLE4),
+    vrwMpsPerRootH: [...PAPER_TABLE3_SI.accel.vrwMpsPerRootH] as Vec3,
+    biasInstabilityMgal: [...PAPER_TABLE3.accel.biasInstabilityMgal] as Vec3,
+    rrwMgalPerRootH: [...PAPER_TABLE3.accel.biasInstabilityMgal].map((b) => FLOOR_FACTOR * b * Math.sqrt(3 / ACCEL_RRW_MEETS_FLOOR_S) * 60) as Vec3,
     rampMgalPerH: zero3(),
-    quantStepMps2: zero3(),
+    quantStepMps2: v3(PAPER_RESOLUTION.accelMps2, PAPER_RESOLUTION.accelMps2, PAPER_RESOLUTION.accelMps2),
   },
   gyro: {
-    biasDph: v3(3600, -2500, 1800),
-    scalePpm: v3(9000, -6000, 12000),
-    nonOrthPpm: offDiag(4000, -3000, 2000, 5000, -2500, 3500),
-    arwDegPerRootH: v3(...([0.03, 0.03, 0.03].map(dpsPerRootHzToDegPerRootH) as Vec3)),
-    biasInstabilityDph: v3(40, 45, 35),
-    rrwDphPerRootH: v3(30, 30, 30),
+    biasDph: [...PAPER_TABLE5.bias] as Vec3,
+    scalePpm: [...PAPER_TABLE5.scalePpm] as Vec3,
+    nonOrthPpm: nonOrthMatrixPpm(PAPER_TABLE5),
+    arwDegPerRootH: [...PAPER_TABLE3_SI.gyro.arwDegPerRootH] as Vec3,
+    biasInstabilityDph: v3(IPHONE4_GYRO_B_DPH, IPHONE4_GYRO_B_DPH, IPHONE4_GYRO_B_DPH),
+    rrwDphPerRootH: zero3(),
     rampDphPerH: zero3(),
-    quantStepDps: zero3(),
+    quantStepDps: v3(PAPER_RESOLUTION.gyroDps, PAPER_RESOLUTION.gyroDps, PAPER_RESOLUTION.gyroDps),
   },
 };
 

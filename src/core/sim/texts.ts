@@ -9,12 +9,16 @@ export const SIM_TEXTS = defineCoreTexts('sim', {
     '°/√h (÷ 60 → °/s·√s), rate random walk in °/h/√h, ramp in °/h². Scale factors and non-orthogonalities in ppm ' +
     '(M = I + S + N, row = output axis, column = input axis). Bias instability B is the flicker coefficient: ' +
     'the Allan deviation floor is 0.664·B. Quantization steps are in the recorded units (m/s², °/s).',
-  iphone4Title: 'iPhone 4 (as in Niu et al. 2015 — values not verified)',
+  iphone4Title: 'iPhone 4 (Niu et al. 2015, Tables 1, 3, 4, 5)',
   iphone4Provenance:
-    'not verified against the paper\'s tables: Niu et al., "Using Inertial Sensors in Smartphones for ' +
-    'Curriculum Experiments of Inertial Navigation Technology", Educ. Sci. 2015, 5(1), 26–46, Tables 1, 3, 4, 5 ' +
-    'could not be read; values are plausible phone-grade errors for iPhone-4-era MEMS sensors ' +
-    '(noise from data-sheet densities 218 µg/√Hz and 0.03 °/s/√Hz). Replace them with the tables when available.',
+    'Niu et al. 2015, Tables 1, 3, 4, 5 (Educ. Sci. 5, 26–46): bias, scale factor and non-orthogonality exactly ' +
+    'Tables 4 and 5; white noise Table 3 read as °/h/√Hz and (m/s)/h/√Hz, the data-sheet reading ' +
+    '(94.2/106.3/123.1 °/h/√Hz = ARW 1.57/1.77/2.05 °/√h; 5.7/6.1/7.7 (m/s)/h/√Hz = VRW 0.095/0.102/0.128 (m/s)/√h; ' +
+    'read as °/√h the gyro noise would be 50× the L3G4200D data sheet); accelerometer bias instability Table 3 ' +
+    '(25/30/35 mGal); Table 1 resolution as rounding (1 mg and 0.07 °/s per digit); 100 Hz, the paper\'s logging app. ' +
+    'Our choices, not the paper\'s: gyro bias instability 0.5 °/h (small enough that 8 h show no valley, as the paper ' +
+    'found) and an accelerometer rate random walk that turns the curves up after their floor within 8 h, so they have ' +
+    'the valley bottoms the paper read (34/41/47 mGal/√h).',
   currentTitle: 'Typical current phone',
   currentProvenance:
     'documented plausible values, not measurements: noise densities of the order given in data sheets of ' +

@@ -1,10 +1,8 @@
 import type { Vec3 } from '../calibration/profile.ts';
 import { degToRad } from '../units.ts';
-import { earthSite } from './motion.ts';
 import { poseDcm, type PoseSpec } from './poses.ts';
 import { allocBuffers, SampleStream, type SampleBuffers } from './sample-stream.ts';
-import { buildTruth, resolvePreset, timingFromOptions, type SimTruth, type SimulateOptions } from './simulate.ts';
-import { imuModelFromSpec } from './spec.ts';
+import { buildTruth, sessionSetup, type SimTruth, type SimulateOptions } from './simulate.ts';
 import { Timeline } from './timeline.ts';
 
 /**
@@ -65,11 +63,7 @@ export interface VirtualPhone {
 }
 
 export function createVirtualPhone(config: VirtualPhoneConfig = {}): VirtualPhone {
-  const preset = resolvePreset(config.preset);
-  const model = config.errorModel ?? imuModelFromSpec(preset);
-  const seed = config.seed ?? 1;
-  const site = earthSite(config.latDeg ?? 30.5, config.heightM ?? 0);
-  const timing = timingFromOptions(config);
+  const { preset, model, switchOn, seed, site, timing } = sessionSetup(config);
   const heading = config.headingDeg ?? 0;
   const defaultTransition = config.transitionS ?? 2;
   const timeline = new Timeline(poseDcm(config.initialPose ?? 'z_up', heading));
@@ -117,7 +111,7 @@ export function createVirtualPhone(config: VirtualPhoneConfig = {}): VirtualPhon
     },
     truth() {
       const plan = { name: 'custom' as const, description: 'virtual phone (live)', steps: [], durationS: stream.nextNominalS, timeline };
-      return buildTruth(plan, preset, model, site, timing, seed);
+      return buildTruth(plan, preset, model, site, timing, seed, switchOn);
     },
   };
 }

@@ -30,12 +30,18 @@ describe('reproducibility', () => {
 
 describe('presets', () => {
   it('converts paper units to base units', () => {
+    // expected values worked by hand from the paper's Tables 3, 4, 5 (reference/paper/README.md)
     const m = imuModelFromSpec(getPreset('iphone4-paper')!);
-    expect(m.gyro.noise.whiteN[0]).toBeCloseTo(0.03, 12); // 1.8 °/√h ÷ 60 = 0.03 °/s·√s
-    expect(m.accel.bias[0]).toBeCloseTo(-0.12, 12); // −12000 mGal
-    expect(m.gyro.bias[0]).toBeCloseTo(1, 12); // 3600 °/h
-    expect(m.accel.matrix[0][0]).toBeCloseTo(1.007, 12); // 7000 ppm
-    expect(m.accel.matrix[0][1]).toBeCloseTo(0.003, 12);
+    expect(m.gyro.noise.whiteN[0]).toBeCloseTo(0.0261667, 7); // Table 3: 94.2 °/h/√Hz ÷ 3600 = 0.02617 °/s·√s
+    expect(m.accel.noise.whiteN[2]).toBeCloseTo(0.00213889, 8); // Table 3: 7.7 (m/s)/h/√Hz ÷ 3600
+    expect(m.accel.noise.biasInstabilityB[1]).toBeCloseTo(3.0e-4, 15); // Table 3: 30 mGal
+    expect(m.accel.bias[0]).toBeCloseTo(0.02061, 15); // Table 4: 2061 mGal
+    expect(m.gyro.bias[2]).toBeCloseTo(-0.0069444, 7); // Table 5: −25 °/h
+    expect(m.accel.matrix[0][0]).toBeCloseTo(1.01403, 15); // Table 4: s_x 14 030 ppm
+    expect(m.accel.matrix[0][2]).toBeCloseTo(0.016914, 15); // Table 4: m_xz 16 914 ppm (row x = output)
+    expect(m.gyro.matrix[2][0]).toBeCloseTo(-0.016546, 15); // Table 5: m_zx −16 546 ppm
+    expect(m.accel.noise.quantStep[0]).toBeCloseTo(0.00980665, 15); // Table 1: 1 mg per digit
+    expect(m.gyro.noise.quantStep[0]).toBe(0.07); // Table 1: 0.07 °/s per digit
   });
 
   it('every preset says where its numbers come from and how units were read', () => {
@@ -44,7 +50,9 @@ describe('presets', () => {
       expect(p.provenance.length).toBeGreaterThan(20);
       expect(p.unitsNote).toMatch(/mGal/);
     }
-    expect(getPreset('iphone4-paper')!.provenance).toMatch(/not verified against the paper's tables/);
+    expect(getPreset('iphone4-paper')!.provenance).toMatch(/^Niu et al\. 2015, Tables 1, 3, 4, 5/);
+    expect(getPreset('iphone4-paper')!.provenance).not.toMatch(/not verified/);
+    expect(getPreset('iphone4-paper')!.rateHz).toBe(100); // the paper's logging app
   });
 
   it('getPreset returns an editable copy; unknown names are rejected', () => {
@@ -57,8 +65,8 @@ describe('presets', () => {
 
 describe('virtual phone', () => {
   it('streams the same samples as the batch static scenario (shared pipeline)', () => {
-    const batch = simulateScenario('static', { preset: 'iphone4-paper', seed: 5, durationS: 2 }).recording;
-    const phone = createVirtualPhone({ preset: 'iphone4-paper', seed: 5 });
+    const batch = simulateScenario('static', { preset: 'iphone4-paper', seed: 5, durationS: 2, rateHz: 60 }).recording;
+    const phone = createVirtualPhone({ preset: 'iphone4-paper', seed: 5, rateHz: 60 });
     const a = phone.next(60);
     const b = phone.until(119 / 60);
     expect(b.timeS.length).toBe(60);
