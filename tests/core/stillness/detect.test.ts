@@ -3,6 +3,7 @@ import type { Recording } from '../../../src/core/recording/recording.ts';
 import { HANDLED_MOTION_S } from '../../../src/core/sim/scenarios.ts';
 import { browserTimingOptions, simulateScenario } from '../../../src/core/sim/simulate.ts';
 import { movedText } from '../../../src/core/stillness/describe.ts';
+import { createRng } from '../../../src/core/random/seeded.ts';
 import { detectStillness, longestStillWithin, movingWithin, STILLNESS_LIMITS, type StillnessReport } from '../../../src/core/stillness/detect.ts';
 
 const expectStill = (r: StillnessReport, rec: Recording) => {
@@ -40,6 +41,8 @@ describe('still records: no false alarm over hours', () => {
     expectStill(r, recording);
     expect(r.thresholds.gyroSdDps).toBe(STILLNESS_LIMITS.gyroSd.floor);
     expect(r.thresholds.accSdMps2).toBe(STILLNESS_LIMITS.accSd.floor);
+    // the documented floors (docs/stillness.md), as numbers, not read back from the code
+    expect([r.thresholds.gyroSdDps, r.thresholds.gyroRateDps, r.thresholds.accSdMps2, r.thresholds.accStepMps2]).toEqual([0.2, 0.3, 0.08, 0.1]);
   });
 
   it('the poses of a leveling session are still, the moves between them are not', () => {
@@ -157,5 +160,25 @@ describe('edge cases', () => {
     const span = (a: number) => ({ startS: a, endS: a + 1, peakGyroDps: 123.4, peakAccDevMps2: 0 });
     const text = movedText([span(1), span(5), span(9), span(13), span(17)]).text;
     expect(text).toBe('the phone moved 5 times: between 1.0 s and 2.0 s (up to 123 °/s), between 5.0 s and 6.0 s (up to 123 °/s), between 9.0 s and 10.0 s (up to 123 °/s) and 2 more time(s)');
+  });
+});
+
+describe('thresholds from the sensor\'s own noise (hand-derived)', () => {
+  it('white gyro noise σ = 0.05 °/s per axis at 100 Hz: sG threshold = 4 × the quiet quarter\'s √3·σ', () => {
+    const n = 60_000; // 10 min
+    const rng = createRng(77);
+    const timeS = Float64Array.from({ length: n }, (_, i) => i / 100);
+    const noise = (sd: number, mean = 0) => Float64Array.from({ length: n }, () => mean + sd * rng.normal());
+    const rec: Recording = {
+      timeS, accMps2: [noise(0.005), noise(0.005), noise(0.005, 9.8)], gyroDps: [noise(0.05), noise(0.05), noise(0.05)],
+      steps: [], gaps: [], meta: { sourceFormat: 'simulated' },
+    };
+    const r = detectStillness(rec);
+    // window SD of three axes √3·σ = 0.0866 °/s, known to ±4 % per 1-s window (3 × 99 dof);
+    // the quiet quarter's median (the 12.5 % quantile, −1.15 SD) ≈ 0.0826: 4 × that = 0.330
+    expect(r.thresholds.gyroSdDps).toBeGreaterThan(0.31);
+    expect(r.thresholds.gyroSdDps).toBeLessThan(0.35);
+    expect(r.noise.gyroSdDps).toBeCloseTo(0.0826, 2);
+    expect(r.moving).toEqual([]);
   });
 });
