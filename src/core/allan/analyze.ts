@@ -7,7 +7,7 @@ import { detectQuantization } from '../recording/quantization.ts';
 import { channelColumns, type Column, type Recording, type Vec3Columns } from '../recording/recording.ts';
 import { allanDeviation } from './allan-deviation.ts';
 import { allanConfidence, type ConfidenceMethod } from './confidence.ts';
-import { identifyNoise, type Coefficients } from './noise-id.ts';
+import { identifyNoise, type Coefficients, type ValleyReading } from './noise-id.ts';
 import type { RateUnit } from './noise-terms.ts';
 import { recordLengthForFloor, type FloorRecordLength } from './record-length.ts';
 import { chooseSpan, chooseSpanOf, uniformSeries, type UniformSeries } from './span.ts';
@@ -55,6 +55,13 @@ export interface AllanAxis {
   ci_method: ConfidenceMethod[];
   reliable: boolean[];
   coefficients: Coefficients;
+  /** The paper's reading rule: σ_min / 0.664 at the valley bottom (noise-id.ts), null without a valley (always set by analyzeAllan; optional for hand-made axes). */
+  valley_reading?: ValleyReading | null;
+  /**
+   * Where there is no valley, the paper's "needs a longer record" with the record length the curve
+   * suggests (record-length.ts: at least / recommended, s); null when there is a valley.
+   */
+  valley_missing?: { text: CoreText; minimum_s: number | null; recommended_s: number | null } | null;
   fit: Coefficients;
   rounding: RoundingInfo | null;
   record_length_for_floor: FloorRecordLength | null;
@@ -279,6 +286,14 @@ function analyzeAxis(
   if (!bias && lengthForFloor) {
     notes.push(T('noFloor', { minimum: formatHours(lengthForFloor.minimum_s), recommended: formatHours(lengthForFloor.recommended_s) }));
   }
+  let valleyMissing: AllanAxis['valley_missing'] = null;
+  if (!id.valley_reading && !constant) {
+    // the length for a floor below the lowest σ seen (a lower bound: no valley means B is smaller)
+    const need = recordLengthForFloor(white, null, reliableAdev.length ? Math.min(...reliableAdev) : undefined, y.length * tau0S);
+    valleyMissing = need
+      ? { text: T('noValley', { minimum: formatHours(need.minimum_s) }), minimum_s: need.minimum_s, recommended_s: need.recommended_s }
+      : { text: T('noValleyNoLength'), minimum_s: null, recommended_s: null };
+  }
   return {
     unit,
     taus_s: curve.tauS,
@@ -292,6 +307,8 @@ function analyzeAxis(
     ci_method: conf.method,
     reliable: conf.reliable,
     coefficients: id.coefficients,
+    valley_reading: id.valley_reading,
+    valley_missing: valleyMissing,
     fit: id.fit,
     rounding,
     record_length_for_floor: lengthForFloor,

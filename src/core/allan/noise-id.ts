@@ -35,8 +35,26 @@ export interface NoiseIdInput {
   reliable: boolean[];
 }
 
+/**
+ * The paper's reading rule (Niu et al. 2015, Table 3): bias instability read at the bottom of
+ * the curve's valley, B = σ_min / 0.664 at that τ. Shown beside the slope-region reading and the
+ * five-term fit; null where the curve has no valley ("needs a longer record").
+ */
+export interface ValleyReading {
+  value: number;
+  unit: string;
+  /** τ of the valley bottom, s. */
+  tau_s: number;
+  /** σ_min / 0.664 with σ_min's 1-sigma confidence, same unit. */
+  uncertainty: number;
+  /** σ_min itself (the curve's lowest reliable point), in the rate unit. */
+  adev_min: number;
+}
+
 export interface NoiseIdResult {
   coefficients: Coefficients;
+  /** The paper's reading rule: σ_min / 0.664 at the valley bottom, or null (no valley in this record). */
+  valley_reading: ValleyReading | null;
   /** The five-term fit on its own (each term or null), for comparison on the screen. */
   fit: Coefficients;
   /** Local log-log slope of each reliable point (NaN-free: null where undefined), by τ. */
@@ -64,7 +82,7 @@ export function identifyNoise(curve: NoiseIdInput, unit: RateUnit): NoiseIdResul
   const empty = Object.fromEntries(NOISE_TERMS.map((t) => [t, null])) as Coefficients;
   if (points.length < 3) {
     notes.push(T('tooFewPoints', { n: points.length }));
-    return { coefficients: { ...empty }, fit: { ...empty }, slopes: [], notes };
+    return { coefficients: { ...empty }, valley_reading: null, fit: { ...empty }, slopes: [], notes };
   }
   const slopes = localSlopes(points);
   const fit = fitFiveTermModel(points);
@@ -100,10 +118,40 @@ export function identifyNoise(curve: NoiseIdInput, unit: RateUnit): NoiseIdResul
   if (fit && fit.reducedChi2 > 4) notes.push(T('poorFit', { chi2: fit.reducedChi2.toFixed(1) }));
   return {
     coefficients,
+    valley_reading: valleyReading(points, slopes, units.bias_instability),
     fit: fitCoefficients,
     slopes: points.map((p, i) => ({ tau_s: p.tauS, slope: Number.isFinite(slopes[i]) ? slopes[i] : null })),
     notes,
   };
+}
+
+/**
+ * Largest |local slope| at a valley bottom: a white-noise line has −½ and a random-walk line +½;
+ * 0.3 leaves room for the scatter of an octave-grid slope at the long-τ end (±0.1–0.2).
+ */
+export const VALLEY_SLOPE_LIMIT = 0.3;
+
+/**
+ * The paper's reading: the lowest reliable point is a valley bottom when it has reliable points on
+ * both sides, the curve is not still falling there (|local slope| ≤ VALLEY_SLOPE_LIMIT), and either
+ * the curve rises after it (a later, higher point whose lower confidence limit lies above the −½
+ * white-noise line continued from σ_min) or it lies on the flat floor the slope-region detector
+ * found. Then B = σ_min / 0.664 at that τ. Where the rise is within one point's scatter the rule
+ * cannot tell a valley from a falling curve, and says so (null).
+ */
+export function valleyReading(points: FitPoint[], slopes: number[], unit: string): ValleyReading | null {
+  if (points.length < 3) return null;
+  let k = 0;
+  for (let i = 1; i < points.length; i++) if (points[i].adev < points[k].adev) k = i;
+  if (k === 0 || k === points.length - 1 || !(Math.abs(slopes[k]) <= VALLEY_SLOPE_LIMIT)) return null;
+  const p = points[k];
+  // it rises again: a later point above σ_min whose lower confidence limit lies above the white-noise
+  // line (slope −½) continued from the minimum, so the curve is not just a falling one that dipped
+  const rises = points.slice(k + 1).some((q) => q.adev > p.adev && q.adev * (1 - q.relSigma) > p.adev * Math.sqrt(p.tauS / q.tauS));
+  const floor = findFloor(points, slopes);
+  const onFloor = !!floor && k >= floor.region.start && k <= floor.region.end;
+  if (!rises && !onFloor) return null;
+  return { value: p.adev / FLOOR_FACTOR, unit, tau_s: p.tauS, uncertainty: (p.adev * p.relSigma) / FLOOR_FACTOR, adev_min: p.adev };
 }
 
 function regionCoefficient(term: NoiseTerm, points: FitPoint[], slopes: number[], unit: string): Coefficient | null {

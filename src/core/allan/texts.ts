@@ -8,6 +8,8 @@ export const ALLAN_TEXTS = defineCoreTexts('allan', {
   unnamedProfile: 'unnamed',
   constantSignal: 'the signal does not vary at the recording resolution: no noise to analyse',
   noFloor: 'no bias-instability floor in this record; to see it, record at least {minimum} (more than {recommended} for a clear floor)',
+  noValley: "no valley bottom: the paper's reading (σ_min / 0.664 at the valley's τ) needs a longer record, at least {minimum}",
+  noValleyNoLength: "no valley bottom: the paper's reading (σ_min / 0.664 at the valley's τ) needs a longer record",
   hours: '{n} h',
   minutes: '{n} min',
   rounded: 'samples are rounded to a step of {step} ({distinct} distinct values): rounding alone adds white noise {white} when the noise dithers the step',

@@ -73,7 +73,7 @@ describe('switch-on bias (optional preset term)', () => {
     }
     // its own random stream: the samples differ from the term-off session by the offset only
     // (up to the 1 mg rounding, which can move a sample by one step)
-    const d = a.recording.accMps2[0].map((v, k) => v - off.recording.accMps2[0][k]);
+    const d = Array.from(a.recording.accMps2[0], (v, k) => v - off.recording.accMps2[0][k]);
     const mean = d.reduce((s, v) => s + v, 0) / d.length;
     expect(Math.abs(mean - a.truth.noise.accel.switch_on_offset[0])).toBeLessThan(PAPER_RESOLUTION.accelMps2);
   });

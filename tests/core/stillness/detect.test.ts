@@ -18,9 +18,10 @@ describe('still records: no false alarm over hours', () => {
     const { recording } = simulateScenario('static', { preset: 'iphone4-paper', seed: 11, durationS: 7200, ...browserTimingOptions(60, false) });
     const r = detectStillness(recording);
     expectStill(r, recording);
-    // the iPhone 4's gyro bias (1, −0.69, 0.5 °/s) is found, not taken for motion
-    expect(r.gyroBiasDps[0]).toBeCloseTo(1, 1);
-    expect(r.thresholds.gyroSdDps).toBeGreaterThan(4 * 0.3); // from its own noise (√3 · 0.03·√60 ≈ 0.4 °/s)
+    // the paper's iPhone 4 (Table 5: b_x = 13 °/h = 0.0036 °/s, y to north so x sees no Earth rate)
+    // is found within ±0.005 °/s (2 h of 0.26 °/s per-sample noise, the 0.07 °/s rounding), not taken for motion
+    expect(r.gyroBiasDps[0]).toBeCloseTo(13 / 3600, 2);
+    expect(r.thresholds.gyroSdDps).toBeGreaterThan(4 * 0.3); // from its own noise (√3 · 0.0262·√100 ≈ 0.45 °/s)
   });
 
   it("current phone in Chrome (0.1 m/s², 0.1 °/s rounding), 2 h: the rounding floors hold", () => {

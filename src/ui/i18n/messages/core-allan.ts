@@ -9,6 +9,8 @@ export const tCoreAllan = defineMessages(ALLAN_TEXTS.en, {
   unnamedProfile: '未命名',
   constantSignal: '在记录分辨率下信号没有任何变化：没有可分析的噪声',
   noFloor: '本记录中看不到零偏不稳定性的平底；要看到它，至少记录 {minimum}（要清楚的平底需超过 {recommended}）',
+  noValley: '没有谷底：论文的读法（在谷底的 τ 处取 σ_min / 0.664）需要更长的记录，至少 {minimum}',
+  noValleyNoLength: '没有谷底：论文的读法（在谷底的 τ 处取 σ_min / 0.664）需要更长的记录',
   hours: '{n} 小时',
   minutes: '{n} 分钟',
   rounded: '样本被舍入到步长 {step}（{distinct} 个不同取值）：当噪声在步长间抖动时，仅舍入本身就会增加 {white} 的白噪声',
