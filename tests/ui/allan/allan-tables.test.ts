@@ -88,9 +88,10 @@ describe('data-sheet comparison', () => {
   it('a preset becomes one value per quantity (mean of three axes), in data-sheet units', () => {
     const p = getPreset('iphone4-paper')!;
     const s = sheetFromPreset(p);
-    expect(s.arw).toBeCloseTo(0.03 * 60, 12); // 0.03 °/s/√Hz read as N → 1.8 °/√h
-    expect(s.gyroB).toBeCloseTo(40, 12); // (40 + 45 + 35) / 3 °/h
-    expect(s.accB).toBeCloseTo((150 + 150 + 220) / 3, 12); // mGal
+    // the paper's iPhone 4: Table 3 ARW (94.2 + 106.3 + 123.1) / 3 °/h/√Hz ÷ 60 = 1.7978 °/√h
+    expect(s.arw).toBeCloseTo((94.2 + 106.3 + 123.1) / 3 / 60, 12);
+    expect(s.gyroB).toBeCloseTo(0.5, 12); // our choice (the paper identifies none), °/h
+    expect(s.accB).toBeCloseTo((25 + 30 + 35) / 3, 12); // Table 3, mGal
   });
   it('measured, data sheet, simulated truth and their ratio per axis', () => {
     const truth = {

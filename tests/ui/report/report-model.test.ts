@@ -72,8 +72,10 @@ describe('report model: drift', () => {
     const raw60 = r.lab === 'drift' ? r.value.raw.table.find((x) => x.t_s === 60)!.horizontal_m : NaN;
     expect(m.predictions).toHaveLength(1);
     expect(m.predictions[0].predicted).toBe('250 m');
-    expect(raw60).toBeGreaterThan(100); // the virtual iPhone 4's gyro biases: kilometres
-    expect(m.predictions[0].measured).toBe(`${raw60.toFixed(0)} m`); // fmtDrift: whole metres from 100 m
+    // levelled from its own accelerometer, Table 4's errors are levelled away; Table 5's b_x = 13 °/h
+    // drifts (1/6)·g·b_g·t³ ≈ 22 m at 60 s, plus angle random walk (σ ≈ 28 m per axis at 60 s)
+    expect(raw60).toBeGreaterThan(5);
+    expect(m.predictions[0].measured).toBe(`${raw60.toPrecision(3)} m`); // fmtDrift: 3 significant figures below 100 m
     expect(m.predictions[0].verdict).toBe(`${(raw60 / 250).toPrecision(3)}× your value`); // ratio, 3 significant figures
     expect(m.profileName).not.toBeNull();
   });
@@ -156,9 +158,9 @@ describe('session metadata rows', () => {
     expect(Math.abs(summary.sample_rate_hz - 60)).toBeLessThan(0.5); // 60 Hz events with simulated browser jitter
     expect(rows.Duration).toBe(`${summary.duration_s.toFixed(1)} s`);
     expect(rows.Gaps).toBe('none');
-    expect(rows['Quantization, accelerometer x, y, z']).toBe('none (full precision)'); // simulated: full precision, said once
+    expect(rows['Quantization, accelerometer x, y, z']).toBe('0.0098 m/s²'); // Table 1: 1 mg per digit, said once
     const chrome = { ...summary, quantization: { ...summary.quantization, gyro_x_dps: { step: 0.1, on_grid_fraction: 1, distinct_values: 9 }, gyro_y_dps: { step: 0.1, on_grid_fraction: 1, distinct_values: 9 } } };
-    expect(Object.fromEntries(sessionRows(chrome))['Quantization, gyroscope x, y, z']).toBe('0.10 °/s, none (full precision)');
+    expect(Object.fromEntries(sessionRows(chrome))['Quantization, gyroscope x, y, z']).toBe('0.10 °/s, 0.070 °/s'); // z keeps Table 1's 0.07 °/s
     const gappy = { ...summary, gaps: [{ start_s: 10, end_s: 12.5, duration_s: 2.5, reason: 'hidden' }] };
     expect(Object.fromEntries(sessionRows(gappy)).Gaps).toBe('10.0–12.5 s (hidden)');
   });
