@@ -14,29 +14,19 @@ import { PAPER_TEXTS } from '../../core/paper/texts.ts';
 const num = (v: number | null | undefined): string => (v === null || v === undefined || !Number.isFinite(v) ? '' : String(v));
 
 // ---- Allan coefficients CSV ----
-/** The valley reading of an axis (σ_min / 0.664 at the valley's τ, the paper's rule). */
-export interface ValleyReading {
-  value: number;
-  tau_s: number;
-}
-/** The core's per-axis valley reading: undefined while the analysis does not report it, null for no valley. */
-export function valleyOf(axis: AllanAxis): ValleyReading | null | undefined {
-  return (axis as AllanAxis & { valley_reading?: ValleyReading | null }).valley_reading;
-}
-
-export const ALLAN_PAPER_HEADER = ['paper_value', 'paper_unit', 'paper_display_value', 'paper_display_unit', 'paper_printed', 'valley_value', 'valley_tau_s'] as const;
+export const ALLAN_PAPER_HEADER = ['paper_value', 'paper_unit', 'paper_display_value', 'paper_display_unit', 'paper_printed', 'valley_value', 'valley_tau_s', 'valley_note'] as const;
 
 /**
  * Table 3 for one axis and term of the coefficients CSV: the value in the CSV's base units and
- * in the row's display unit, the value as printed, and the axis's valley reading (σ_min / 0.664,
- * the paper's rule) on the bias-instability rows when the analysis reports one.
+ * in the row's display unit, the value as printed, and on the bias-instability rows the axis's
+ * valley reading (σ_min / 0.664, the paper's rule) or why there is none.
  */
 export function allanPaperCells(name: string, axis: AllanAxis, term: NoiseTerm): string[] {
   const i = 'xyz'.indexOf(name.slice(-1));
   const acc = axis.unit === 'm/s^2';
   const unit = coefficientUnits(axis.unit)[term];
-  const valley = valleyOf(axis);
-  const valleyCells = term === 'bias_instability' && valley ? [num(valley.value), num(valley.tau_s)] : ['', ''];
+  const valley = axis.valley_reading;
+  const valleyCells = term !== 'bias_instability' ? ['', '', ''] : valley ? [num(valley.value), num(valley.tau_s), ''] : ['', '', axis.valley_missing?.text.text ?? ''];
   const withValue = (base: number, printed: string) => {
     const d = displayValues(term, base, axis.unit)[0];
     return [num(base), unit, num(d.value), d.unit, printed, ...valleyCells];
@@ -51,7 +41,7 @@ export function allanPaperCells(name: string, axis: AllanAxis, term: NoiseTerm):
       ? withValue(PAPER_TABLE3_SI.accel.biasInstabilityMps2[i], `${PAPER_TABLE3.accel.biasInstabilityMgal[i]} mGal`)
       : ['', '', '', '', 'not identified (no valley bottom): needs a longer record', ...valleyCells];
   }
-  return ['', '', '', '', '', '', ''];
+  return ['', '', '', '', '', '', '', ''];
 }
 
 // ---- calibration parameters CSV ----

@@ -8,7 +8,7 @@ import { fmt } from '../dom.ts';
 import { mgalToMps2, PAPER_TABLE3_SI } from '../../core/paper/paper-units.ts';
 import { PAPER_TEXTS } from '../../core/paper/texts.ts';
 import { sayText } from '../i18n/core-text.ts';
-import { table6Recomputed, valleyOf } from './paper-csv.ts';
+import { table6Recomputed } from './paper-csv.ts';
 import { tPaper as t } from '../i18n/messages/paper.ts';
 import { hours, sig } from '../screens/allan/coef-table.ts';
 import { SENSOR_AXES, type Sensor } from '../screens/allan/allan-tables.ts';
@@ -63,11 +63,10 @@ function bDisplay(sensor: Sensor, base: number): number {
 }
 
 function valleyCell(sensor: Sensor, axis: AllanAxis): string {
-  const v = valleyOf(axis);
-  if (v === undefined) return t('valleyPending');
-  if (v === null) {
-    const f = axis.record_length_for_floor;
-    return f ? t('noValleyFor', { minimum: hours(f.minimum_s) }) : t('noValley');
+  const v = axis.valley_reading;
+  if (!v) {
+    const need = axis.valley_missing?.minimum_s;
+    return need ? t('noValleyFor', { minimum: hours(need) }) : t('noValley');
   }
   return t('valueAt', { value: sig(bDisplay(sensor, v.value)), tau: sig(v.tau_s, 2) });
 }
@@ -75,7 +74,6 @@ function valleyCell(sensor: Sensor, axis: AllanAxis): string {
 /** Table 3 beside the measured Allan coefficients, in the units the screen shows. */
 export function allanPaperView(r: AllanResult): PaperView {
   const tables: PaperTable[] = [];
-  let pending = false;
   for (const s of ['acc', 'gyro'] as const) {
     const paperN = paperWhiteNoiseBase(s);
     const rowsN: string[][] = [];
@@ -99,7 +97,6 @@ export function allanPaperView(r: AllanResult): PaperView {
       const c = a.coefficients.bias_instability;
       const slope = c && c.method === 'slope-region' ? c : null;
       const fit = a.fit.bias_instability;
-      if (valleyOf(a) === undefined) pending = true;
       const cell = (x: { value: number; tau_s: number } | null) => (x ? t('valueAt', { value: sig(bDisplay(s, x.value)), tau: sig(x.tau_s, 2) }) : '—');
       return [
         axisLetter(name),
@@ -120,7 +117,6 @@ export function allanPaperView(r: AllanResult): PaperView {
     tables,
     notes: [
       t('allanRule'),
-      ...(pending ? [t('allanRulePending')] : []),
       t('allanPaperValley'),
       `${sayText(PAPER_TEXTS('unitsReading'))} ${t('allanUnitsHere')}`,
       t('allanConditions', { length: hours(r.span.duration_s), rate: fmt(r.sample_rate_hz, 0) }),
@@ -247,19 +243,20 @@ export function driftPaperView(res: DriftSessionResult): PaperView {
   const P = PAPER_DRIFT;
   const num = (v: number) => fmt(v, 0);
   const within = t('within', { v: fmt(P.attitudeWithinDeg, 1) });
+  // one row per run, one column per quantity: short headers that fit a 360 px phone
   const rows: string[][] = [
-    [t('qtyHorizontal'), fmtDrift(raw?.horizontal_m), fmtDrift(comp?.horizontal_m), t('about', { v: num(P.raw.positionOrderM) }),
-      t('range', { low: num(P.compensated.positionRangeM[0]), high: num(P.compensated.positionRangeM[1]) })],
-    [t('qtySpeed'), fmtDrift(raw?.horizontal_speed_mps), fmtDrift(comp?.horizontal_speed_mps), t('above', { v: num(P.raw.velocityAboveMps) }),
-      t('below', { v: num(P.compensated.velocityBelowMps) })],
-    [t('qtyTilt'), fmtDrift(tilt(raw)), fmtDrift(tilt(comp)), within, within],
+    [t('colYoursRaw'), fmtDrift(raw?.horizontal_m), fmtDrift(raw?.horizontal_speed_mps), fmtDrift(tilt(raw))],
+    [t('colYoursComp'), fmtDrift(comp?.horizontal_m), fmtDrift(comp?.horizontal_speed_mps), fmtDrift(tilt(comp))],
+    [t('colPaperRaw'), t('about', { v: num(P.raw.positionOrderM) }), t('above', { v: num(P.raw.velocityAboveMps) }), within],
+    [t('colPaperComp'), t('range', { low: num(P.compensated.positionRangeM[0]), high: num(P.compensated.positionRangeM[1]) }),
+      t('below', { v: num(P.compensated.velocityBelowMps) }), within],
   ];
   const reasons = PAPER_DRIFT.reasons.map((k) => sayText(PAPER_TEXTS(k))).join(t('reasonJoin'));
   return {
     tables: [{
       id: 'paper-drift',
       caption: t('driftCaption', { t: at ?? P.durationS }),
-      head: [t('colQuantity'), t('colYoursRaw'), t('colYoursComp'), t('colPaperRaw'), t('colPaperComp')],
+      head: ['', t('qtyHorizontal'), t('qtySpeed'), t('qtyTilt')],
       rows,
     }],
     notes: [

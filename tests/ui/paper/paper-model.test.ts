@@ -186,7 +186,8 @@ describe('leveling: Table 6 recomputed as measured − reference', () => {
     setLanguage('zh-CN');
     const v = levelingPaperView(leveling());
     expect(v.tables[0].rows[0][0]).toBe('φ 1 · 论文');
-    expect(v.tables[0].head).toContain('误差（测量值 − 参考值）');
+    expect(v.tables[0].head).toEqual(['', '测量值', '参考值', '误差', '印刷值']);
+    expect(v.tables[0].caption).toContain('测量值 − 参考值');
   });
 });
 
@@ -199,11 +200,14 @@ function drift(times: number[], compensated: boolean): DriftSessionResult {
 describe('drift: the paper’s 2-minute figures beside the student’s run', () => {
   it('puts raw > 10 m/s, ~1000 m, compensated 100–200 m, < 5 m/s, attitude ~0.5° beside the 120 s row', () => {
     const v = driftPaperView(drift([30, 60, 120], true));
-    const [pos, speed, tilt] = v.tables[0].rows;
     expect(v.tables[0].caption).toContain('After 120 s');
-    expect(pos).toEqual(['Horizontal position error (m)', '1440', '144', '~1000', '100–200']);
-    expect(speed).toEqual(['Horizontal velocity error (m/s)', '24.0', '2.40', '> 10', '< 5']);
-    expect(tilt.slice(1)).toEqual(['0.600', '0.600', 'within ~0.5', 'within ~0.5']);
+    expect(v.tables[0].head).toEqual(['', 'Position error (m)', 'Speed error (m/s)', 'Attitude change (°)']);
+    expect(v.tables[0].rows).toEqual([
+      ['Yours, raw', '1440', '24.0', '0.600'],
+      ['Yours, compensated', '144', '2.40', '0.600'],
+      ['The paper, raw', '~1000', '> 10', 'within ~0.5'],
+      ['The paper, compensated', '100–200', '< 5', 'within ~0.5'],
+    ]);
     expect(v.notes.join(' ')).toContain('sensor noise');
     expect(v.notes.join(' ')).toContain('project gravity');
     expect(v.notes.join(' ')).toContain('temperature');
@@ -212,7 +216,7 @@ describe('drift: the paper’s 2-minute figures beside the student’s run', () 
   it('a shorter run is compared at its last table time and says so; raw only has no compensated numbers', () => {
     const v = driftPaperView(drift([30, 60], false));
     expect(v.tables[0].caption).toContain('After 60 s');
-    expect(v.tables[0].rows[0][2]).toBe('—');
+    expect(v.tables[0].rows[1].slice(1)).toEqual(['—', '—', '—']);
     expect(v.notes[0]).toContain('last table time, 60 s');
   });
 
@@ -227,7 +231,7 @@ describe('drift: the paper’s 2-minute figures beside the student’s run', () 
   it('speaks Chinese', () => {
     setLanguage('zh-CN');
     const v = driftPaperView(drift([30, 60, 120], true));
-    expect(v.tables[0].head).toContain('论文，原始');
+    expect(v.tables[0].rows[2][0]).toBe('论文，原始');
     expect(v.notes.join('')).toContain('传感器噪声');
   });
 });
