@@ -67,6 +67,21 @@ describe('Allan: Table 3 beside the coefficients, in the units the screen shows'
     expect(view.notes.join(' ')).toContain('°/h/√Hz');
   });
 
+  it('the valley column is the paper’s rule σ_min / 0.664 from the analysis, or how long to record', () => {
+    const r = allanResult();
+    r.axes.acc_x.valley_reading = { value: 2.5e-4, unit: 'm/s^2', tau_s: 250, uncertainty: 1e-5, adev_min: 1.66e-4 };
+    r.axes.acc_y.valley_reading = null;
+    r.axes.acc_y.valley_missing = { text: { code: 'allan.noValley', params: {}, text: 'no valley bottom: needs a longer record, at least 4.0 h' }, minimum_s: 4 * 3600, recommended_s: 8 * 3600 };
+    const rows = allanPaperView(r).tables.find((t) => t.id === 'paper-allan-acc-b')!.rows;
+    expect(rows[0][3]).toBe('25 at τ 250 s');
+    expect(rows[1][3]).toBe('no valley: needs ≥ 4.0 h of record');
+    expect(rows[2][3]).toBe('no valley: needs a longer record');
+    const x = allanPaperCells('acc_x', r.axes.acc_x, 'bias_instability');
+    expect([x[5], x[6], x[7]]).toEqual(['0.00025', '250', '']);
+    const y = allanPaperCells('acc_y', r.axes.acc_y, 'bias_instability');
+    expect(y.slice(5)).toEqual(['', '', 'no valley bottom: needs a longer record, at least 4.0 h']);
+  });
+
   it('the coefficients CSV carries Table 3 in base units, display units and as printed', () => {
     const r = allanResult();
     const n = allanPaperCells('acc_x', r.axes.acc_x, 'white_noise');
