@@ -45,6 +45,11 @@ async function checkPanel(page: Page, panel: Locator, name: string, title: strin
   expect(wide).toEqual([]);
   const tables = await panel.locator('table').evaluateAll((els) => els.map((t) => t.scrollWidth - t.parentElement!.clientWidth));
   expect(Math.max(...tables)).toBeLessThanOrEqual(1);
+  if (name.endsWith('zh-CN')) {
+    // no English sentence left in the Chinese panel (the rule of e2e/english-check.ts: 3+ English words in a row)
+    const runs = (await panel.innerText()).match(/[A-Za-z]{2,}(?:[\s,'’-]+[A-Za-z]{2,}){2,}/g) ?? [];
+    expect(runs).toEqual([]);
+  }
   const testid = (await panel.getAttribute('data-testid'))!;
   const res = await new AxeBuilder({ page })
     .include(`[data-testid="${testid}"]`)
