@@ -2,7 +2,7 @@
 /**
  * `npm run mutants`: breaks the code on purpose, one listed mutation at a time
  * (tests/mutants.json: file, find → replace, the tests that should catch it), and checks that
- * each makes at least one of its tests fail. Runs in a throw-away copy of HEAD (git archive,
+ * each makes at least one of its tests fail (the same tests first pass unmutated). Runs in a throw-away copy of HEAD (git archive,
  * node_modules linked), so the working tree is never touched. Exit 1 if a mutant survives or a
  * `find` no longer matches exactly once (the list is stale).
  */
@@ -18,9 +18,18 @@ const work = mkdtempSync(join(tmpdir(), 'mutants-'));
 execFileSync('bash', ['-c', `git -C "${root}" archive HEAD | tar -x -C "${work}"`]);
 symlinkSync(join(root, 'node_modules'), join(work, 'node_modules'));
 let bad = 0;
+const vitest = (tests) => spawnSync('npx', ['vitest', 'run', ...tests, '--reporter=dot'], { cwd: work, encoding: 'utf8' }).status === 0;
+const baseline = new Map(); // a mutant counts as caught only where its tests pass unmutated
 try {
   for (const [i, m] of mutants.entries()) {
     if (only && !m.file.includes(only)) continue;
+    const key = m.tests.join(' ');
+    if (!baseline.has(key)) baseline.set(key, vitest(m.tests));
+    if (!baseline.get(key)) {
+      console.log(`BASELINE #${i + 1} ${key} fails without any mutation: fix it first`);
+      bad++;
+      continue;
+    }
     const path = join(work, m.file);
     const original = readFileSync(path, 'utf8');
     const count = original.split(m.find).length - 1;
@@ -30,9 +39,8 @@ try {
       continue;
     }
     writeFileSync(path, original.replace(m.find, m.replace));
-    const r = spawnSync('npx', ['vitest', 'run', ...m.tests, '--reporter=dot'], { cwd: work, encoding: 'utf8' });
+    const caught = !vitest(m.tests);
     writeFileSync(path, original);
-    const caught = r.status !== 0;
     if (!caught) bad++;
     console.log(`${caught ? 'caught  ' : 'SURVIVED'} #${i + 1} ${m.what} (${m.file}; ${m.tests.join(' ')})`);
   }

@@ -6,6 +6,7 @@ import { exampleSessions } from '../../../src/core/sim/examples.ts';
 import { runDrift } from '../../../src/core/ins/drift.ts';
 import { driftApi, type DriftRequest } from '../../../src/worker/api-drift.ts';
 import { cancelJob } from '../../../src/worker/jobs.ts';
+import { comparisonTables } from '../../../src/ui/screens/drift/drift-model.ts';
 
 const ex = exampleSessions().find((e) => e.id === 'example-drift')!;
 const { recording, truth } = ex.generate();
@@ -36,10 +37,13 @@ describe('driftSession (worker verb) on a stored session', () => {
     // Stored chunks are Float32: the raw run matches the in-memory one to well under a metre of 44 km.
     const direct = runDrift(recording, site);
     expect(Math.abs(v.raw.table[2].horizontal_m - direct.table[2].horizontal_m)).toBeLessThan(1);
-    expect(v.compensated!.table[2].horizontal_m).toBeLessThan(v.raw.table[2].horizontal_m / 10);
+    // with the truth profile what is left is white noise (the paper's iPhone 4: ARW 1.57–2.05 °/√h)
+    const noise120 = comparisonTables(v, null)[0].rows[2].noise!;
+    expect(v.compensated!.table[2].horizontal_m).toBeLessThan(3 * noise120);
     expect(v.prediction!.series.length).toBe(v.raw.series.t_s.length);
     expect(v.prediction!.table.map((p) => p.t_s)).toEqual([30, 60, 120]);
-    expect(v.prediction!.noise!.arwDegPerRtS).toBeCloseTo(0.03, 10); // the paper preset's gyro white noise
+    // the paper preset's gyro white noise, Table 3 read as °/h/√Hz: the mean of 94.2, 106.3, 123.1 over 3600
+    expect(v.prediction!.noise!.arwDegPerRtS).toBeCloseTo((94.2 + 106.3 + 123.1) / 3 / 3600, 6);
     const f = progress.map(([x]) => x);
     expect(f[f.length - 1]).toBe(1);
     expect(f.every((x, i) => i === 0 || x >= f[i - 1])).toBe(true);

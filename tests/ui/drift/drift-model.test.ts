@@ -88,14 +88,16 @@ describe('drift screen model on the example drift session (simulated, known trut
     expect(pos.rows[0].student).toBeNull();
     expect(t[1].rows[1].student).toBe(2);
     expect(t[2].rows[0].predicted).toBeNull(); // no prediction for the vertical channel
-    // The gyro bias dominates at 30 s (tilt of the paper's iPhone 4 gyro): the t³ law within 5 %
-    // of the INS (the leveling removes the horizontal accel part; small-angle law still holds at 30 s).
-    expect(Math.abs(pos.rows[0].predicted! / pos.rows[0].raw - 1)).toBeLessThan(0.05);
+    // The paper's iPhone 4 (Tables 3–5) levels itself here: the horizontal accelerometer bias goes
+    // into the leveling and its gyro biases are small (13, 3, −25 °/h), so the raw run is the bias
+    // laws plus white noise: within 3× the predicted 1σ RMS of the prediction at every table time.
+    for (const r of pos.rows) expect(Math.abs(r.raw - r.predicted!)).toBeLessThan(3 * r.noise!);
+    expect(pos.rows[2].noise!).toBeGreaterThan(50); // ARW 1.57 °/√h: ~160 m per axis at 120 s
     // Calibrated with the truth, what is left is white noise: within 3× the predicted 1σ RMS.
     expect(pos.rows[2].compensated!).toBeLessThan(3 * pos.rows[2].noise!);
   });
 
-  it('the table CSV parses back: compensated horizontal drift at 120 s is far below raw', () => {
+  it('the table CSV parses back: compensated horizontal drift at 120 s within the noise spread', () => {
     const text = tableCsv(res, 'Drift, "example"', student);
     const lines = text.trim().split('\n');
     expect(lines.filter((l) => l.startsWith('#')).length).toBe(10);
@@ -108,7 +110,8 @@ describe('drift screen model on the example drift session (simulated, known trut
     const r120 = Object.fromEntries(header.map((k, i) => [k, body[3].split(',')[i]]));
     expect(Number(r120.t_s)).toBe(120);
     expect(Number(r120.raw_horizontal_m)).toBe(raw.table[2].horizontal_m); // full precision
-    expect(Number(r120.compensated_horizontal_m)).toBeLessThan(Number(r120.raw_horizontal_m) / 10);
+    expect(Number(r120.compensated_horizontal_m)).toBe(compensated.table[2].horizontal_m);
+    expect(Number(r120.compensated_horizontal_m)).toBeLessThan(3 * comparisonTables(res, student)[0].rows[2].noise!);
     expect(r120.student_horizontal_m).toBe('');
     expect(body[1]).toMatch(/^30,30,\d+\.\d+,/); // '.' decimal, comma separated
   });

@@ -13,10 +13,12 @@ describe('recording targets (the lecturer’s durations)', () => {
     expect(recordTarget('leveling', settings())).toBeNull();
   });
 
-  it('the lecturer form starts from the same lengths the app uses without a course', () => {
+  it('the lecturer form starts from the paper\'s course (Table 7: 8 h Allan record, 2 min drift); without a course the app asks 2 h', () => {
     const c = courseFromSettings(settings(), 'Week 1');
-    expect(c.durations.allanMinS).toBe(DEFAULT_TARGET_S.allan);
-    expect(c.durations.driftS).toBe(DEFAULT_TARGET_S.drift);
+    expect(c.durations.allanMinS).toBe(8 * 3600);
+    expect(c.durations.driftS).toBe(120);
+    expect(DEFAULT_TARGET_S.allan).toBe(2 * 3600);
+    expect(recordTarget('allan', settings())?.seconds).toBe(2 * 3600);
   });
 
   it('an applied course sets both lengths and is named', () => {
