@@ -35,6 +35,8 @@ test('drift test: predict, run raw and calibrated with the simulated truth, expo
   await expect(page).toHaveURL(/#\/drift$/);
   await chooseSession(page, 'Drift test: 120 s still');
   await expect(tid(page, 'drift-profile')).toHaveValue('__truth__');
+  // the built-in profile for students without time to calibrate: the paper's Tables 4 and 5
+  await expect(tid(page, 'drift-profile').locator('option[value="niu2015-iphone4"]')).toHaveText("iPhone 4 (the paper's Tables 4 and 5)");
   await expect(tid(page, 'drift-convention')).toContainText('clockwise from north');
   await expect(tid(page, 'drift-session-site')).toBeChecked(); // the example was simulated at 30.5°, 30 m
 
@@ -57,14 +59,15 @@ test('drift test: predict, run raw and calibrated with the simulated truth, expo
   expect(table.meta.latitude_deg).toBe('30.5');
   expect(table.rows.map((r) => r.t_s)).toEqual([30, 60, 120]);
   const at120 = table.rows[2];
-  // The virtual iPhone 4's gyro biases (≈ 1 °/s) tilt the platform by tens of degrees: km of drift.
+  // The paper's iPhone 4 (Tables 3–5) levels itself here: the leveling takes up the horizontal
+  // accelerometer bias and its gyro biases are small (13, 3, −25 °/h), so the raw run is the bias
+  // laws plus white noise and the compensated one is the white noise (ARW ~160 m per axis at 120 s).
   expect(Number.isFinite(at120.raw_horizontal_m) && Number.isFinite(at120.compensated_horizontal_m)).toBe(true);
-  expect(at120.raw_horizontal_m).toBeGreaterThan(1000);
-  expect(at120.compensated_horizontal_m).toBeLessThan(at120.raw_horizontal_m / 10);
+  for (const r of table.rows) expect(Math.abs(r.raw_horizontal_m - r.predicted_horizontal_m)).toBeLessThan(3 * r.noise_rms_horizontal_m);
+  expect(at120.compensated_horizontal_m).toBeLessThan(3 * at120.noise_rms_horizontal_m);
+  expect(at120.noise_rms_horizontal_m).toBeGreaterThan(50);
   // The screen shows the same number (3 significant figures, integers from 100 m).
   await expect(tid(page, 'drift-cell-horizontal_m-120-raw')).toHaveText(at120.raw_horizontal_m.toFixed(0));
-  // Predicted from the profile's gyro bias (t³ law) within 10 % of the INS at 30 s, where the tilt is still small-ish.
-  expect(Math.abs(table.rows[0].predicted_horizontal_m / table.rows[0].raw_horizontal_m - 1)).toBeLessThan(0.1);
 
   const series = parseDriftCsv(await download(page, 'drift-export-series'));
   expect(series.header).toEqual(expect.arrayContaining(['t_s', 'raw_east_m', 'raw_v_north_mps', 'raw_heading_deg', 'compensated_up_m', 'predicted_east_m']));

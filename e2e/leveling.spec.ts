@@ -63,7 +63,11 @@ test('two tilted positions from the phone sensors: references, results table and
   await expect(tid(page, 'level-plot-acc')).toBeVisible({ timeout: 15_000 });
   const [download] = await Promise.all([page.waitForEvent('download'), tid(page, 'level-export-csv').click()]);
   expect(download.suggestedFilename()).toMatch(/\.csv$/);
-  const rows = parseCsv(readFileSync((await download.path())!, 'utf8'));
+  const all = parseCsv(readFileSync((await download.path())!, 'utf8'));
+  // the paper's Table 6 rides along row by row (paper_* columns); its third row has no position of ours
+  expect(all.map((r) => r.paper_position)).toEqual(['1', '2', '3']);
+  expect(all[2].position).toBe('');
+  const rows = all.filter((r) => r.position !== '');
   expect(rows.map((r) => r.position)).toEqual(['pos1', 'pos2']);
   for (const [i, p] of POSES.entries()) {
     const r = rows[i];

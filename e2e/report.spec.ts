@@ -67,7 +67,10 @@ test('lab reports: drift (prediction from the drift screen) and calibration (pre
   const prediction = tid(page, 'report-prediction-drift-position');
   await expect(prediction.locator('[data-testid="predicted"]')).toHaveText('250 m');
   const measured = Number((await prediction.locator('[data-testid="measured"]').textContent())!.replace(' m', ''));
-  expect(measured).toBeGreaterThan(1000); // the virtual iPhone 4's gyro biases: kilometres at 60 s
+  // the paper's iPhone 4 levels itself here: tens of metres of white-noise drift at 60 s, the
+  // same number the report's drift table shows for 60 s (one run, the same digits)
+  expect(measured).toBeGreaterThan(1);
+  await expect(driftTable.locator('tbody tr').nth(1)).toContainText(String(measured));
   const imgs = tid(page, 'report-plot-img');
   await expect(imgs).toHaveCount(3);
   const sizes = await imgs.evaluateAll((els) => Promise.all((els as HTMLImageElement[]).map(async (i) => {

@@ -2,7 +2,6 @@ import { proxy } from 'comlink';
 import { parseProfile, serializeProfile } from '../../core/calibration/profile-io.ts';
 import type { CalibrationProfile } from '../../core/calibration/profile.ts';
 import { degToRad } from '../../core/units.ts';
-import { getProfile } from '../../storage/profile-store.ts';
 import type { SessionRecord } from '../../storage/schema.ts';
 import { getSettingsRecord } from '../../storage/settings-store.ts';
 import type { WorkerResult } from '../../worker/api.ts';
@@ -11,6 +10,7 @@ import type { AppContext } from '../context.ts';
 import { localGravity } from '../gravity.ts';
 import { truthRecordKey } from '../screens/calibration/wizard-runner.ts';
 import type { LabResult, ReportLab } from './report-model.ts';
+import { chosenProfile } from '../components/profile-picker.ts';
 
 /** The profile choice of a report: '' = raw, TRUTH = the simulator's truth, else a profile-store id. */
 export const TRUTH = '__truth__';
@@ -54,7 +54,7 @@ function driftSite(ctx: AppContext, s: SessionRecord): { latDeg: number; heightM
 export async function runLab(ctx: AppContext, lab: ReportLab, s: SessionRecord, choice: string, jobId: number, onProgress: (f: number) => void): Promise<WorkerResult<LabRun>> {
   const progress = proxy((f: number) => onProgress(f));
   const truth = parseTruth(s.meta.extra?.truth ?? (lab === 'calibration' ? await getSettingsRecord<string>(ctx.db, truthRecordKey(s.id)) : undefined));
-  const stored = choice && choice !== TRUTH ? await getProfile(ctx.db, choice) : undefined;
+  const stored = choice && choice !== TRUTH ? await chosenProfile(ctx, choice) : undefined;
   const used: CalibrationProfile | null = choice === TRUTH ? truth : (stored?.profile ?? null);
   const usedJson = used ? { name: 'profile-used.json', text: serializeProfile(used) } : null;
   const ok = (result: LabResult, profileJson = usedJson): WorkerResult<LabRun> => ({ ok: true, value: { result, profileJson, truth } });

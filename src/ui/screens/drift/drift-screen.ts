@@ -6,12 +6,12 @@ import { tDrift as t, type DriftKey } from '../../i18n/messages/drift.ts';
 import { fill } from '../allan/i18n-helpers.ts';
 import { sayFailure } from '../../i18n/core-text.ts';
 import type { CalibrationProfile } from '../../../core/calibration/profile.ts';
-import { getProfile } from '../../../storage/profile-store.ts';
 import { getSession } from '../../../storage/session-store.ts';
 import { savePrediction } from '../../../storage/prediction-store.ts';
 import { driftSetupForm, type DriftSetup } from './setup-form.ts';
 import { predictForm } from './predict-form.ts';
 import { renderResults } from './results-view.ts';
+import { chosenProfile } from '../../components/profile-picker.ts';
 
 /**
  * Experiment 4, the drift test (the paper's §3.4): a still session through a strapdown INS, raw
@@ -105,7 +105,7 @@ const PHASE_KEY: Record<string, DriftKey> = {
 async function profileForHint(ctx: AppContext, setup: DriftSetup): Promise<CalibrationProfile | null> {
   const p = setup.request.profile;
   try {
-    if (p.kind === 'stored') return (await getProfile(ctx.db, p.id))?.profile ?? null;
+    if (p.kind === 'stored') return (await chosenProfile(ctx, p.id))?.profile ?? null;
     if (p.kind === 'truth') {
       const text = (await getSession(ctx.db, setup.sessionId))?.meta.extra?.truth;
       return text ? (JSON.parse(text) as CalibrationProfile) : null;
