@@ -262,6 +262,7 @@ export function driftPaperView(res: DriftSessionResult): PaperView {
     notes: [
       ...(at !== null && at !== P.durationS ? [t('driftShort', { t: P.durationS, at })] : []),
       t('driftReasons', { reasons }),
+      t('driftNoise'),
       t('driftLaws'),
       t('driftConditions'),
     ],
