@@ -80,8 +80,19 @@ test('drift test: predict, run raw and calibrated with the simulated truth, expo
   // Cancel: the 2-hour static example, raw and calibrated, is long enough to stop.
   await chooseSession(page, 'Allan variance: 2 h static');
   await expect(tid(page, 'drift-hold-height')).toBeChecked(); // long run: the height is held by default
+  // A 2-h INS run takes well under a second here: press Cancel the moment it appears (a
+  // MutationObserver in the page), not after a round trip that may come after the result.
+  await page.evaluate(() => {
+    const observer = new MutationObserver(() => {
+      const cancel = document.querySelector<HTMLButtonElement>('[data-testid="drift-cancel"]');
+      if (cancel) {
+        observer.disconnect();
+        cancel.click();
+      }
+    });
+    observer.observe(document.body, { childList: true, subtree: true });
+  });
   await tid(page, 'drift-run').click();
-  await tid(page, 'drift-cancel').click();
   await expect(tid(page, 'drift-cancelled')).toContainText('cancelled');
   await expect(tid(page, 'drift-table-horizontal_m')).toHaveCount(0);
 
