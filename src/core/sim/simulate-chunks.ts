@@ -1,10 +1,8 @@
 import type { Recording } from '../recording/recording.ts';
 import { deliveredEventCount } from './browser-timing.ts';
-import { earthSite } from './motion.ts';
 import { allocBuffers, SampleStream, type SampleBuffers } from './sample-stream.ts';
 import { planScenario, type ScenarioName } from './scenarios.ts';
-import { buildTruth, resolvePreset, timingFromOptions, type SimTruth, type SimulateOptions } from './simulate.ts';
-import { imuModelFromSpec } from './spec.ts';
+import { buildTruth, recordingHead, sessionSetup, type SimTruth, type SimulateOptions } from './simulate.ts';
 
 /**
  * The same session as `simulateScenario`, sample for sample, but delivered in small pieces so
@@ -27,30 +25,18 @@ export interface ChunkedSimulation {
 }
 
 export function simulateScenarioChunked(name: ScenarioName, options: SimulateOptions = {}, maxPiece = 6000): ChunkedSimulation {
-  const preset = resolvePreset(options.preset);
-  const model = options.errorModel ?? imuModelFromSpec(preset);
-  const seed = options.seed ?? 1;
-  const site = earthSite(options.latDeg ?? 30.5, options.heightM ?? 0);
-  const timing = timingFromOptions(options);
+  // the same setup as simulateScenario: preset rate, this session's switch-on bias, site, timing
+  const setup = sessionSetup(options);
+  const { preset, model, switchOn, seed, site, timing } = setup;
   const plan = planScenario(name, options);
   const max = deliveredEventCount(timing, plan.durationS);
   const stream = new SampleStream(plan.timeline, site, model, timing, seed);
   const buffers = allocBuffers(maxPiece);
   let n = 0;
   let ended = false;
-  const truth = buildTruth(plan, preset, model, site, timing, seed);
+  const truth = buildTruth(plan, preset, model, site, timing, seed, switchOn);
   return {
-    head: {
-      steps: plan.steps.map((s) => ({ ...s })),
-      gaps: (timing.gaps ?? []).map((g) => ({ startS: g.startS, endS: g.endS, reason: 'hidden' as const })),
-      meta: {
-        name: `simulated ${name}`,
-        sourceFormat: 'simulated',
-        sensorSource: 'virtual',
-        device: `virtual phone (${preset.name})`,
-        extra: { preset: preset.name, seed: String(seed), scenario: name, lat_deg: String(site.latDeg), height_m: String(site.heightM) },
-      },
-    },
+    head: recordingHead(name, plan, setup),
     truth,
     maxSamples: max,
     durationS: plan.durationS,

@@ -158,21 +158,25 @@ export function simulateScenario(name: ScenarioName, options: SimulateOptions = 
   }
   const buf = n === max ? full : { timeS: full.timeS.slice(0, n), acc: full.acc.map((c) => c.slice(0, n)), gyro: full.gyro.map((c) => c.slice(0, n)) } as typeof full;
   const truth = buildTruth(plan, preset, model, site, timing, seed, switchOn);
-  const recording: Recording = {
-    timeS: buf.timeS,
-    accMps2: buf.acc,
-    gyroDps: buf.gyro,
-    steps: plan.steps.map((s) => ({ ...s })),
-    gaps: (timing.gaps ?? []).map((g) => ({ startS: g.startS, endS: g.endS, reason: 'hidden' as const })),
+  const recording: Recording = { timeS: buf.timeS, accMps2: buf.acc, gyroDps: buf.gyro, ...recordingHead(name, plan, { preset, seed, site, timing }) };
+  return { recording, truth };
+}
+
+/** Steps, gaps and metadata of a simulated session (everything but the samples). */
+export function recordingHead(
+  name: ScenarioName, plan: ScenarioPlan, s: Pick<SessionSetup, 'preset' | 'seed' | 'site' | 'timing'>,
+): Omit<Recording, 'timeS' | 'accMps2' | 'gyroDps'> {
+  return {
+    steps: plan.steps.map((st) => ({ ...st })),
+    gaps: (s.timing.gaps ?? []).map((g) => ({ startS: g.startS, endS: g.endS, reason: 'hidden' as const })),
     meta: {
       name: `simulated ${name}`,
       sourceFormat: 'simulated',
       sensorSource: 'virtual',
-      device: `virtual phone (${preset.name})`,
-      extra: { preset: preset.name, seed: String(seed), scenario: name, lat_deg: String(site.latDeg), height_m: String(site.heightM) },
+      device: `virtual phone (${s.preset.name})`,
+      extra: { preset: s.preset.name, seed: String(s.seed), scenario: name, lat_deg: String(s.site.latDeg), height_m: String(s.site.heightM) },
     },
   };
-  return { recording, truth };
 }
 
 export function buildTruth(

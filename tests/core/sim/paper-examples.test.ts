@@ -127,3 +127,25 @@ describe('the paper’s experiments as example sessions', () => {
     }
   });
 });
+
+describe('the chunked simulator shares the session setup of the batch one', () => {
+  it('with a switch-on bias and the preset\'s own rate, the same samples, truth and head', async () => {
+    const { getPreset } = await import('../../../src/core/sim/presets.ts');
+    const preset = getPreset('iphone4-paper')!;
+    preset.accel.switchOnBiasMgal = [500, 500, 500];
+    preset.gyro.switchOnBiasDph = [20, 20, 20];
+    const o = { preset, seed: 3, durationS: 20 }; // no rateHz: the preset's 100 Hz
+    const a = simulateScenario('drift', o);
+    const sim = simulateScenarioChunked('drift', o);
+    const ax: number[] = [];
+    for (let p = sim.next(500); p; p = sim.next(500)) for (let i = 0; i < p.n; i++) ax.push(p.buffers.acc[0][i]);
+    expect(ax.length).toBe(2000); // 20 s at the preset's 100 Hz
+    expect(Float64Array.from(ax)).toEqual(a.recording.accMps2[0]);
+    expect(sim.truth).toEqual(a.truth);
+    expect(a.truth.accel.bias[0]).not.toBeCloseTo(paperBiasX(), 6); // the switch-on draw moved it
+    expect(sim.head).toEqual({ steps: a.recording.steps, gaps: a.recording.gaps, meta: a.recording.meta });
+  });
+});
+
+/** Table 4's b_x, 2061 mGal, in m/s². */
+const paperBiasX = () => 2061e-5;
