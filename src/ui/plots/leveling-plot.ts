@@ -2,7 +2,7 @@ import type { Envelope } from '../../core/recording/decimate.ts';
 import { h } from '../dom.ts';
 import { tLeveling } from '../i18n/messages/leveling.ts';
 import { baseConfig, baseLayout, loadPlotly } from './plotly.ts';
-import { movedNotes, movedShapes, onTimePick, type StillnessOverlay } from './stillness-plot.ts';
+import { movedNotes, movedShapes, onTimePick, spanRects, type StillnessOverlay } from './stillness-plot.ts';
 
 export type { StillnessOverlay } from './stillness-plot.ts';
 
@@ -50,18 +50,7 @@ export async function plotLevelingAcc(
     name: `f_${n}`,
     line: { width: 1.4, color: AXIS_COLORS[k] },
   }));
-  const shapes = spans.map((s) => ({
-    type: 'rect' as const,
-    xref: 'x' as const,
-    yref: 'paper' as const,
-    x0: s.startS,
-    x1: s.endS,
-    y0: 0,
-    y1: 1,
-    fillcolor: SPAN_FILL,
-    line: { width: 0 },
-    layer: 'below' as const,
-  }));
+  const shapes = spanRects(spans, SPAN_FILL, { width: 0 });
   const moved = movedShapes(overlay);
   const movedLabels = movedNotes(overlay);
   const annotations = spans.map((s) => ({

@@ -15,9 +15,9 @@ export interface StillnessOverlay {
   onPick?: (fromS: number, toS: number) => void;
 }
 
-/** The moving spans as red rectangles over the plot's height (Plotly layout shapes). */
-export function movedShapes(overlay: StillnessOverlay | undefined) {
-  return (overlay?.moving ?? []).map((s) => ({
+/** Time spans as rectangles over the plot's height, below the traces (Plotly layout shapes). */
+export function spanRects(spans: readonly { startS: number; endS: number }[], fillcolor: string, line: { width: number; color?: string }) {
+  return spans.map((s) => ({
     type: 'rect' as const,
     xref: 'x' as const,
     yref: 'paper' as const,
@@ -25,10 +25,15 @@ export function movedShapes(overlay: StillnessOverlay | undefined) {
     x1: s.endS,
     y0: 0,
     y1: 1,
-    fillcolor: MOVED_FILL,
-    line: { width: 1, color: '#a50f15' },
+    fillcolor,
+    line,
     layer: 'below' as const,
   }));
+}
+
+/** The moving spans as red rectangles over the plot's height. */
+export function movedShapes(overlay: StillnessOverlay | undefined) {
+  return spanRects(overlay?.moving ?? [], MOVED_FILL, { width: 1, color: '#a50f15' });
 }
 
 /** "moved" written at the foot of each moving span (Plotly annotations). */
@@ -112,11 +117,7 @@ export async function plotSessionMotion(
     async mark(fromS, toS) {
       const t0 = env.timeS.length ? env.timeS[0] : 0;
       const t1 = env.timeS.length ? env.timeS[env.timeS.length - 1] : 0;
-      const picked = fromS === null && toS === null ? [] : [{
-        type: 'rect' as const, xref: 'x' as const, yref: 'paper' as const,
-        x0: fromS ?? t0, x1: toS ?? t1, y0: 0, y1: 1,
-        fillcolor: PICKED_FILL, line: { width: 2, color: '#08519c' }, layer: 'below' as const,
-      }];
+      const picked = fromS === null && toS === null ? [] : spanRects([{ startS: fromS ?? t0, endS: toS ?? t1 }], PICKED_FILL, { width: 2, color: '#08519c' });
       div.dataset.picked = picked.length ? `${fromS ?? ''}–${toS ?? ''}` : '';
       await Plotly.relayout(div, { shapes: [...moved, ...picked] } as never);
     },
