@@ -1,0 +1,64 @@
+import type { Recording } from '../recording/recording.ts';
+
+/**
+ * Per window: first and last sample, count, and Σd, Σd² of each channel (d = value − the
+ * window's first value). Its own small function so that V8 optimizes the hot loop at once.
+ */
+export function windowSums(
+  rec: Recording, startS: number, W: number, nw: number,
+  first: Int32Array, cnt: Float64Array, last: Int32Array, S: Float64Array,
+): void {
+  const t = rec.timeS;
+  const n = t.length;
+  const [gx, gy, gz] = rec.gyroDps;
+  const [ax, ay, az] = rec.accMps2;
+  // Unrolled over the six channels and summed in locals, stored when the window changes: this
+  // loop runs once per sample of an 8-hour record.
+  let cur = -1;
+  let edge = -Infinity;
+  let k = 0;
+  let s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0; // the window's first sample
+  let a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0;
+  let q0 = 0, q1 = 0, q2 = 0, q3 = 0, q4 = 0, q5 = 0;
+  for (let i = 0; i < n; i++) {
+    const v0 = gx[i], v1 = gy[i], v2 = gz[i], v3 = ax[i], v4 = ay[i], v5 = az[i];
+    // NaN or ±Infinity in any channel: the sum of the six is not finite
+    if (!Number.isFinite(v0 + v1 + v2 + v3 + v4 + v5)) continue;
+    // the window index changes only when t passes the current window's end (one division a
+    // window, not a sample)
+    if (t[i] >= edge) {
+      const w = Math.min(nw - 1, Math.floor((t[i] - startS) / W));
+      edge = w === nw - 1 ? Infinity : startS + (w + 1) * W;
+      if (w !== cur) {
+        if (cur >= 0) {
+          // (inline, not a closure: captured locals would live in a context and slow the loop 3×)
+          const o = cur * 12;
+          S[o] = a0; S[o + 1] = q0; S[o + 2] = a1; S[o + 3] = q1; S[o + 4] = a2; S[o + 5] = q2;
+          S[o + 6] = a3; S[o + 7] = q3; S[o + 8] = a4; S[o + 9] = q4; S[o + 10] = a5; S[o + 11] = q5;
+          cnt[cur] = k;
+        }
+        cur = w;
+        first[w] = i;
+        k = 0;
+        s0 = v0; s1 = v1; s2 = v2; s3 = v3; s4 = v4; s5 = v5;
+        a0 = a1 = a2 = a3 = a4 = a5 = 0;
+        q0 = q1 = q2 = q3 = q4 = q5 = 0;
+      }
+    }
+    last[cur] = i;
+    k++;
+    const d0 = v0 - s0, d1 = v1 - s1, d2 = v2 - s2, d3 = v3 - s3, d4 = v4 - s4, d5 = v5 - s5;
+    a0 += d0; q0 += d0 * d0;
+    a1 += d1; q1 += d1 * d1;
+    a2 += d2; q2 += d2 * d2;
+    a3 += d3; q3 += d3 * d3;
+    a4 += d4; q4 += d4 * d4;
+    a5 += d5; q5 += d5 * d5;
+  }
+  if (cur >= 0) {
+    const o = cur * 12;
+    S[o] = a0; S[o + 1] = q0; S[o + 2] = a1; S[o + 3] = q1; S[o + 4] = a2; S[o + 5] = q2;
+    S[o + 6] = a3; S[o + 7] = q3; S[o + 8] = a4; S[o + 9] = q4; S[o + 10] = a5; S[o + 11] = q5;
+    cnt[cur] = k;
+  }
+}
