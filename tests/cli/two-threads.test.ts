@@ -147,6 +147,10 @@ describe('cli on two threads', () => {
     expect(one.stderr).toBe('');
     expect(two.stdout).toBe(one.stdout);
     expect(JSON.parse(two.stdout).span.samples).toBe(150_000);
+    // The halves overlap in time: the helper starts before the main thread is through its own
+    // half (the job was once posted from a promise callback, so the helper began only after it)
+    const at = (what: string) => Number(new RegExp(`${what} \\(at ([\\d.]+) ms\\)`).exec(two.stderr)?.[1]);
+    expect(at('helper started its allan half')).toBeLessThan(at('main thread finished its allan half'));
   }, 180_000);
 
   it('a bad cell in the second half: the same refusal (file, line, field) as on one thread', () => {
