@@ -36,16 +36,18 @@ const SLICE_BYTES = 1 << 20;
  */
 export async function readImport(req: ImportRequest, onProgress: (fraction: number) => void, between: () => Promise<void>): Promise<ParsedImport> {
   const rec = req.folder === undefined ? await readFile(req.files[0], onProgress, between) : await readFolder(withEntryPaths(req), req.folder, onProgress, between);
-  const parsed = { rec, description: describeImport(rec), summary: summarizeRecording(rec) };
   narrowChannels(rec);
-  return parsed;
+  // described from the Float32 values that will be stored: the import screen, the stored
+  // session's screen, its report and its export then say the same run to the digit
+  return { rec, description: describeImport(rec), summary: summarizeRecording(rec) };
 }
 
 /**
- * The six channels as Float32, after the description and summary have read them at full
- * precision: storage keeps Float32 (chunks.ts packChunk rounds the same way), and the parsed
- * file waits for Save in the worker's memory, 8 h at 100 Hz 161 → 92 MB (issue 18). One column
- * at a time, so each double column can go before the next is narrowed.
+ * The six channels as Float32: storage keeps Float32 (chunks.ts packChunk rounds the same way),
+ * and the parsed file waits for Save in the worker's memory, 8 h at 100 Hz 161 → 92 MB (issue
+ * 18). The app CSV is parsed straight into Float32 (nothing to do here); phyphox and Sensor
+ * Logger merge into doubles, narrowed one column at a time, so each double column can go before
+ * the next is narrowed.
  */
 function narrowChannels(rec: Recording): void {
   const f32 = (c: Recording['accMps2'][number]) => (c instanceof Float32Array ? c : Float32Array.from(c));
@@ -74,7 +76,7 @@ async function readFolder(req: ImportRequest, name: string, onProgress: (f: numb
 }
 
 async function readFile(file: File, onProgress: (f: number) => void, between: () => Promise<void>): Promise<Recording> {
-  const importer = createImporter(file.name, { totalBytes: file.size });
+  const importer = createImporter(file.name, { totalBytes: file.size, channels: 'float32' });
   for (let at = 0; at < file.size; at += SLICE_BYTES) {
     importer.push(new Uint8Array(await file.slice(at, at + SLICE_BYTES).arrayBuffer()));
     onProgress((0.95 * Math.min(file.size, at + SLICE_BYTES)) / file.size);

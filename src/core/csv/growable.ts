@@ -35,16 +35,26 @@ export class GrowableFloat64 {
   }
 }
 
+/** The typed array of one column: Float64 (time, or channels at full precision) or Float32. */
+export type GrowableColumn = Float64Array | Float32Array;
+type ColumnCtor = Float64ArrayConstructor | Float32ArrayConstructor;
+
 /**
- * Parallel Float64 columns that grow together: one capacity check per row instead of one per
- * value (the CSV hot loop appends ~10 M values for an 8-hour record).
+ * Parallel typed columns that grow together: one capacity check per row instead of one per
+ * value (the CSV hot loop appends ~10 M values for an 8-hour record). Each column is Float64
+ * unless `float32From` says otherwise: columns at index >= float32From are Float32, so an import
+ * fills its six channels in the precision storage keeps (4 bytes a value, not 8: an 8-h 100 Hz
+ * file holds 92 MB of columns instead of 161 MB; issue 18), and a write rounds like
+ * `Float32Array.from` of the double.
  */
 export class GrowableColumns {
-  cols: Float64Array[];
+  cols: GrowableColumn[];
   length = 0;
+  private readonly ctors: ColumnCtor[];
 
-  constructor(readonly width: number, initialCapacity = 4096) {
-    this.cols = Array.from({ length: width }, () => new Float64Array(initialCapacity));
+  constructor(readonly width: number, initialCapacity = 4096, float32From = width) {
+    this.ctors = Array.from({ length: width }, (_, c) => (c >= float32From ? Float32Array : Float64Array));
+    this.cols = this.ctors.map((C) => new C(initialCapacity));
   }
 
   /** Index of a new row to write into `cols[c][i]`. */
@@ -56,8 +66,8 @@ export class GrowableColumns {
   /** Room for `rows` rows (a reader that knows the input size skips the doublings). */
   reserve(rows: number): void {
     if (rows <= this.cols[0].length) return;
-    this.cols = this.cols.map((c) => {
-      const next = new Float64Array(rows);
+    this.cols = this.cols.map((c, k) => {
+      const next = new this.ctors[k](rows);
       next.set(c.subarray(0, this.length));
       return next;
     });
@@ -68,7 +78,7 @@ export class GrowableColumns {
    * first rows, which are a little shorter: copying ~100 MB to save < 10 % of it is not worth
    * it), right-sized copies otherwise.
    */
-  toArrays(): Float64Array[] {
+  toArrays(): GrowableColumn[] {
     const full = this.length >= 0.9 * this.cols[0].length;
     return this.cols.map((c) => (full ? c.subarray(0, this.length) : c.slice(0, this.length)));
   }

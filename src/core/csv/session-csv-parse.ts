@@ -10,6 +10,18 @@ import { printable } from '../printable.ts';
 import { fitsFloat32, MAX_LINE_CHARS, MAX_META_CHARS, MAX_META_LINES } from '../import/limits.ts';
 
 const HEADER_FIELDS = CSV_HEADER.split(',');
+
+/** Precision of the six channel columns a parse returns (time is always Float64). */
+export type ChannelPrecision = 'float64' | 'float32';
+
+export interface SessionCsvParserOptions {
+  /**
+   * 'float32': each cell's double rounded to float32 as it is stored in the column (storage keeps
+   * Float32, chunks.ts packChunk, so the stored values are the same; 4 bytes a value instead of 8,
+   * issue 18). 'float64' (default): full precision, for the CLI.
+   */
+  channels?: ChannelPrecision;
+}
 const GAP_REASONS: GapReason[] = ['hidden', 'timestamp', 'pause', 'interrupted'];
 
 /**
@@ -37,7 +49,7 @@ export class SessionCsvParser {
   private header: string[] | null = null;
   private hasStep = false;
   /** time_s and the six channels, in CSV column order. */
-  private readonly data = new GrowableColumns(7);
+  private readonly data: GrowableColumns;
   private readonly steps: Step[] = [];
   private readonly gaps: Gap[] = [];
   private readonly meta: RecordingMeta = { sourceFormat: 'inertial-lab-csv' };
@@ -46,8 +58,9 @@ export class SessionCsvParser {
   private expectedBytes = 0;
   private bytesSeen = 0;
 
-  constructor(fileName?: string) {
+  constructor(fileName?: string, opts: SessionCsvParserOptions = {}) {
     this.file = fileName;
+    this.data = new GrowableColumns(7, 4096, opts.channels === 'float32' ? 1 : 7);
   }
 
   /**
@@ -110,7 +123,7 @@ export class SessionCsvParser {
     this.closeStep();
     const cols = this.data.toArrays();
     return {
-      timeS: cols[0],
+      timeS: cols[0] as Float64Array, // column 0 is always Float64 (GrowableColumns' float32From >= 1)
       accMps2: [cols[1], cols[2], cols[3]],
       gyroDps: [cols[4], cols[5], cols[6]],
       steps: this.steps,
@@ -369,8 +382,8 @@ export class SessionCsvParser {
 }
 
 /** Parse a whole CSV text (convenience for small inputs and tests). */
-export function parseSessionCsv(text: string, fileName?: string): Recording {
-  const p = new SessionCsvParser(fileName);
+export function parseSessionCsv(text: string, fileName?: string, opts?: SessionCsvParserOptions): Recording {
+  const p = new SessionCsvParser(fileName, opts);
   p.push(text);
   return p.finish();
 }

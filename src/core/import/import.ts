@@ -1,5 +1,5 @@
 import { claimSimulatorKeys } from './claimed-keys.ts';
-import { SessionCsvParser } from '../csv/session-csv-parse.ts';
+import { SessionCsvParser, type ChannelPrecision } from '../csv/session-csv-parse.ts';
 import { DataError, isDataError } from '../errors.ts';
 import type { Recording } from '../recording/recording.ts';
 import type { ImportFormat } from './assemble.ts';
@@ -19,6 +19,11 @@ export interface ImportOptions {
   totalBytes?: number;
   /** Called after each chunk: bytes consumed so far and the total (undefined when unknown). */
   onProgress?: (consumedBytes: number, totalBytes: number | undefined) => void;
+  /**
+   * The app CSV's six channels as parsed: 'float32' (the app's worker: what storage keeps, half the
+   * memory; issue 18) or 'float64' (default, the CLI). The other formats return Float64 channels.
+   */
+  channels?: ChannelPrecision;
 }
 
 /** A streaming import of one file: feed its bytes in chunks of any size, then `finish`. */
@@ -160,7 +165,7 @@ export function createImporter(fileName: string, opts: ImportOptions = {}): Impo
     const sniffed = detectFormat(fileName, bytes);
     if (sniffed.format === 'unknown') throw new DataError({ file: fileName, text: sniffed.text });
     format = sniffed.format;
-    sink = createSink(format, fileName);
+    sink = createSink(format, fileName, opts);
     sink.push(bytes);
   };
   return {
@@ -198,8 +203,8 @@ export function importBytes(fileName: string, bytes: Uint8Array, chunkBytes = 1 
   return imp.finish();
 }
 
-function createSink(format: ImportFormat, fileName: string): Sink {
-  if (format === 'inertial-lab-csv') return sessionCsvSink(fileName);
+function createSink(format: ImportFormat, fileName: string, opts: ImportOptions): Sink {
+  if (format === 'inertial-lab-csv') return sessionCsvSink(fileName, opts);
   if (format === 'phyphox-csv') {
     const p = new EntryParser(fileName);
     return {
@@ -214,8 +219,11 @@ function createSink(format: ImportFormat, fileName: string): Sink {
   return { push: (b) => zip.push(b), finish: () => assembleZip(zip.finish().entries, fileName) };
 }
 
-function sessionCsvSink(fileName: string): Sink {
-  const parser = new SessionCsvParser(fileName);
+function sessionCsvSink(fileName: string, opts: ImportOptions): Sink {
+  const parser = new SessionCsvParser(fileName, { channels: opts.channels });
+  // columns sized from the first piece's bytes per row: doubling to 2^22 rows held the old and
+  // the new columns at once (8 h at 100 Hz: +350 MB at the last doubling; issue 18)
+  if (opts.totalBytes) parser.expectBytes(opts.totalBytes);
   return { push: (b) => parser.pushBytes(b), finish: () => parser.finish() };
 }
 
