@@ -42,7 +42,7 @@ export async function serve(dist = APP_DIST): Promise<{ server: Server; url: str
 }
 
 /** An 8-h 100 Hz session written straight into the app's database, as a recorder leaves it (no pyramid). */
-async function storeLongSession(page: Page, hours: number, rateHz: number): Promise<string> {
+export async function storeLongSession(page: Page, hours: number, rateHz: number): Promise<string> {
   return page.evaluate(async ([hours, rateHz]) => {
     const id = 'bench-8h';
     const db: IDBDatabase = await new Promise((ok, no) => {
@@ -122,12 +122,15 @@ export async function sessionOpenBench(url: string, hours = 8, rateHz = 100): Pr
     const id = await storeLongSession(page, hours, rateHz);
     // first open: no pyramid yet (a recorder's session), built and saved on the way
     const firstOpenS = await openPlotSeconds(page, id);
-    // a fresh page each time (cold worker, nothing cached): the stored level only; median of 3
+    // a fresh document each time (no chunk, Plotly or screen loaded yet): the stored level only; median of 3
     // (the VM is shared: single runs swing by 2× and more)
     const cdp = await context.newCDPSession(page);
     const opens = async (rate: number) => {
       const runs: number[] = [];
       for (let i = 0; i < 3; i++) {
+        // about:blank first: a goto that changes only the hash is a same-document navigation, which
+        // kept the last open's Plotly, chunks and screen loaded (the "fresh" pages were warm)
+        await page.goto('about:blank');
         await page.goto(`${url}#/sessions`);
         await page.waitForSelector('nav');
         await cdp.send('Emulation.setCPUThrottlingRate', { rate });
