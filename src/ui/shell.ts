@@ -11,7 +11,8 @@ export const ROUTES: Route[] = [
   { pattern: '', title: 'appName', tab: 'home', screen: async () => (await import('./screens/home.ts')).homeScreen },
   { pattern: 'record', title: 'routeRecord', guide: 'intro', tab: 'record', screen: async () => (await import('./screens/record.ts')).recordScreen },
   { pattern: 'sessions', title: 'routeSessions', tab: 'sessions', screen: async () => (await import('./screens/sessions.ts')).sessionsScreen },
-  { pattern: 'session/:id', title: 'routeSession', tab: 'sessions', screen: async () => (await import('./screens/session-detail.ts')).sessionDetailScreen },
+  // Plotly (~1 MB) asked beside the screen's chunk, not after its module graph loads (issue 18)
+  { pattern: 'session/:id', title: 'routeSession', tab: 'sessions', screen: async () => (void import('./plots/plotly.ts').then((m) => m.loadPlotly()), (await import('./screens/session-detail.ts')).sessionDetailScreen) },
   { pattern: 'level', title: 'routeLevel', guide: 'leveling', tab: 'record', screen: async () => (await import('./screens/leveling/level-screen.ts')).levelScreen },
   { pattern: 'leveling/:sessionId', title: 'routeLevelResults', guide: 'leveling', tab: 'sessions', screen: async () => (await import('./screens/leveling/results-screen.ts')).levelingResultsScreen },
   { pattern: 'drift', title: 'routeDrift', guide: 'drift', tab: 'home', screen: async () => (await import('./screens/drift/drift-screen.ts')).driftScreen },

@@ -13,7 +13,20 @@ import { heldRecordingIds } from '../recording/session-locks.ts';
 import { sayStorageFailure } from '../storage-words.ts';
 import { claimNotes } from './session-claims.ts';
 
-const PLOT_BUCKETS = 800; // ~2 points per pixel on a phone, min/max per bucket
+/** Most min/max buckets a plot asks for (a wide screen); a phone asks for fewer (plotBuckets). */
+const PLOT_BUCKETS = 800;
+/** baseLayout's left + right margins (plots/plotly.ts): the plot area is the element less these. */
+const PLOT_MARGINS_PX = 68;
+
+/**
+ * One min/max bucket per CSS pixel of the plot area: two points a pixel, all a line can show
+ * (issue 18; more points only cost Plotly time: 800 buckets drew 1600 points a trace into ~340 px
+ * on a phone). PLOT_BUCKETS when the element has no width yet.
+ */
+function plotBuckets(el: HTMLElement): number {
+  const areaPx = el.clientWidth - PLOT_MARGINS_PX;
+  return areaPx > 0 ? Math.min(PLOT_BUCKETS, Math.max(64, Math.ceil(areaPx))) : PLOT_BUCKETS;
+}
 
 /** One session: metadata, the six channels (decimated), rename, notes, export, delete. */
 export const sessionDetailScreen: Screen = (root, ctx, params) => {
@@ -25,7 +38,8 @@ export const sessionDetailScreen: Screen = (root, ctx, params) => {
   root.append(head, info, plot, actions);
 
   // asked at once, beside the session's row and Plotly's download: the picker starts on raw data
-  let early: ReturnType<typeof ctx.worker.overview> | null = ctx.worker.overview(id, { buckets: PLOT_BUCKETS });
+  const buckets = plotBuckets(plot);
+  let early: ReturnType<typeof ctx.worker.overview> | null = ctx.worker.overview(id, { buckets });
   void loadPlotly();
   void (async () => {
     const s = await getSession(ctx.db, id);
@@ -53,14 +67,14 @@ export const sessionDetailScreen: Screen = (root, ctx, params) => {
       const picker = await profilePicker(ctx, { testid: 'session-plot-profile' });
       const drawPlot = async () => {
         const profileId = picker.value || undefined;
-        const env = await (!profileId && early ? early : ctx.worker.overview(id, { buckets: PLOT_BUCKETS, profileId }));
+        const env = await (!profileId && early ? early : ctx.worker.overview(id, { buckets, profileId }));
         early = null;
         if (!env.ok) return replaceChildren(plot, h('div', { class: 'notice error' }, sayFailure(env)));
         replaceChildren(plot);
         plot.removeAttribute('data-ready');
         const labels = { accTitle: t('plotAcc'), gyroTitle: t('plotGyro'), timeAxis: t('plotTime'), compensated: t('plotCompensated') };
         await plotChannels(plot, env.value, labels, async (from, to) => {
-          const r = await ctx.worker.overview(id, { buckets: PLOT_BUCKETS, fromS: Number.isFinite(from) ? from : undefined, toS: Number.isFinite(to) ? to : undefined, profileId });
+          const r = await ctx.worker.overview(id, { buckets, fromS: Number.isFinite(from) ? from : undefined, toS: Number.isFinite(to) ? to : undefined, profileId });
           return r.ok ? r.value : null;
         });
         plot.setAttribute('data-ready', 'true'); // app state for tests and the bench: both plots drawn
@@ -69,6 +83,9 @@ export const sessionDetailScreen: Screen = (root, ctx, params) => {
       plot.before(h('div', { class: 'card' }, h('label', {}, t('plotWithProfile')), picker));
       await drawPlot();
     })();
+    // the summary reads every sample (the worker's seconds for 8 h): after the plots, so it does not
+    // compete with Plotly's parse and first draw for the phone's cores (issue 18)
+    await plotDrawn.catch(() => undefined);
     const sum = await ctx.worker.summarizeSession(id);
     if (sum.ok) {
       const v = sum.value;
