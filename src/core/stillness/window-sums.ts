@@ -13,10 +13,89 @@ export function windowCapacity(spanS: number, W: number, samples: number): numbe
 /**
  * Per window that holds a finite sample, in time order (slot k): its window number win[k]
  * (⌊(t − startS)/W⌋), first and last sample, count, and Σd, Σd² of each channel (d = value −
- * the window's first value). Returns the number of slots used (≤ windowCapacity). Its own small
- * function so that V8 optimizes the hot loop at once.
+ * the window's first value). Returns the number of slots used (≤ windowCapacity).
+ *
+ * Window by window: the window's end from the timestamps alone, then each channel's sums over
+ * it in a loop of its own (one per Float32/Float64 column, from L1 cache), in the same order as
+ * the sample-by-sample loop, so the sums are bit-identical to windowSumsPerSample. That is exact
+ * only when every sample is finite: a NaN or ±Infinity makes a window's sums non-finite, and
+ * then the whole record is done again sample by sample, which skips such samples (measured
+ * 8 h × 100 Hz, six channels: ~80 ms sample by sample, see the report of issue 18).
  */
 export function windowSums(
+  rec: Recording, startS: number, W: number, nw: number,
+  first: Int32Array, cnt: Float64Array, last: Int32Array, S: Float64Array, win: Float64Array,
+): number {
+  const t = rec.timeS;
+  const n = t.length;
+  const chans = [...rec.gyroDps, ...rec.accMps2]; // S's channel order: gx gy gz ax ay az
+  let slot = -1;
+  let i = 0;
+  while (i < n) {
+    // as the per-sample loop: the window of the sample that opens it, clamped to the last
+    const w = Math.min(nw - 1, Math.floor((t[i] - startS) / W));
+    let edge = w === nw - 1 ? Infinity : startS + (w + 1) * W;
+    // a NaN time opens no window sample by sample (t ≥ edge is false): leave it to that loop
+    if (Number.isNaN(w)) return windowSumsPerSample(rec, startS, W, nw, first, cnt, last, S, win);
+    let j = i + 1;
+    while (j < n) {
+      if (t[j] >= edge) {
+        const w2 = Math.min(nw - 1, Math.floor((t[j] - startS) / W));
+        if (w2 !== w) break;
+        edge = w2 === nw - 1 ? Infinity : startS + (w2 + 1) * W; // the same window: go on
+      }
+      j++;
+    }
+    slot++;
+    win[slot] = w;
+    first[slot] = i;
+    last[slot] = j - 1;
+    cnt[slot] = j - i;
+    const o = slot * 12;
+    for (let c = 0; c < 6; c++) {
+      const col = chans[c];
+      if (col instanceof Float32Array) blockSums32(col, i, j, S, o + 2 * c);
+      else blockSums64(col as Float64Array, i, j, S, o + 2 * c);
+      if (!Number.isFinite(S[o + 2 * c] + S[o + 2 * c + 1])) return windowSumsPerSample(rec, startS, W, nw, first, cnt, last, S, win);
+    }
+    i = j;
+  }
+  return slot + 1;
+}
+
+/** Σd and Σd² (d = c[k] − c[i]) of c[i, j) into S[o], S[o + 1], k in order (as windowSumsPerSample). */
+function blockSums32(c: Float32Array, i: number, j: number, S: Float64Array, o: number): void {
+  const s0 = c[i];
+  let a = 0;
+  let q = 0;
+  for (let k = i; k < j; k++) {
+    const d = c[k] - s0;
+    a += d;
+    q += d * d;
+  }
+  S[o] = a;
+  S[o + 1] = q;
+}
+
+function blockSums64(c: Float64Array, i: number, j: number, S: Float64Array, o: number): void {
+  const s0 = c[i];
+  let a = 0;
+  let q = 0;
+  for (let k = i; k < j; k++) {
+    const d = c[k] - s0;
+    a += d;
+    q += d * d;
+  }
+  S[o] = a;
+  S[o + 1] = q;
+}
+
+/**
+ * The same sums sample by sample, skipping any sample with a NaN or ±Infinity in one of its six
+ * channels (the reference for windowSums, and its path for records that hold such samples).
+ * Its own small function so that V8 optimizes the hot loop at once.
+ */
+export function windowSumsPerSample(
   rec: Recording, startS: number, W: number, nw: number,
   first: Int32Array, cnt: Float64Array, last: Int32Array, S: Float64Array, win: Float64Array,
 ): number {
