@@ -10,7 +10,8 @@ import basicSsl from '@vitejs/plugin-basic-ssl';
  */
 const CSP = [
   "default-src 'self'",
-  "script-src 'self'",
+  // 'wasm-unsafe-eval': WebAssembly compilation only (the Allan kernel, core/allan/wasm-kernel.ts), no JS eval
+  "script-src 'self' 'wasm-unsafe-eval'",
   "style-src 'self' 'unsafe-inline'",
   "img-src 'self' data: blob:",
   "font-src 'self'",

@@ -1,4 +1,5 @@
 import type { AllanEstimator } from './tau-grid.ts';
+import { wasmOverlappingSums } from './wasm-kernel.ts';
 
 /**
  * Allan deviation of a rate series (NIST SP 1065 §5.2.2–5.2.4, IEEE Std 952-1997 Annex C).
@@ -235,7 +236,8 @@ function blockPair(x: Float64Array, nPhase: number, m: number, c: number, out: F
 /**
  * Allan deviation of rate series `y` (spaced `tau0S` s) at the averaging factors `ms`.
  * `scratch` (≥ y.length + 1 values) avoids allocating the phase array per axis; it holds the
- * phase afterwards. `onFraction(f)` reports progress (0..1) and may throw to cancel.
+ * phase afterwards. A scratch from `allanScratch` (wasm-kernel.ts) lets the overlapping sums run
+ * in WebAssembly, with the same bits. `onFraction(f)` reports progress (0..1) and may throw to cancel.
  */
 export function allanDeviation(
   y: ArrayLike<number>,
@@ -253,7 +255,7 @@ export function allanDeviation(
   let sums: Float64Array | null = null;
   if (estimator === 'overlapping') {
     sums = new Float64Array(usable.length);
-    overlappingSums(x, n + 1, usable, sums, onFraction);
+    if (!wasmOverlappingSums(x, n + 1, usable, sums, onFraction)) overlappingSums(x, n + 1, usable, sums, onFraction);
   }
   for (let k = 0; k < usable.length; k++) {
     const m = usable[k];

@@ -13,6 +13,7 @@ import { recordLengthForFloor, type FloorRecordLength } from './record-length.ts
 import { chooseSpan, chooseSpanOf, uniformSeries, type UniformSeries } from './span.ts';
 import { tauGrid, type AllanEstimator, type TauSpec } from './tau-grid.ts';
 import { allanMotionNotes } from '../stillness/checks.ts';
+import { allanScratch } from './wasm-kernel.ts';
 
 export const AXIS_NAMES = ['acc_x', 'acc_y', 'acc_z', 'gyro_x', 'gyro_y', 'gyro_z'] as const;
 export type AxisName = (typeof AXIS_NAMES)[number];
@@ -158,7 +159,7 @@ export function analyzeAllan(
       onProgress?.((k + f) / wanted.length);
     };
     const col = c - g.offset;
-    axes[name] = analyzeAxis(g.series.columns[col], g.raw[col], g.series.tau0S, g.grid.m, estimator, c < 3 ? 'm/s^2' : 'deg/s', g.scratch ??= new Float64Array(g.series.columns[0].length + 1), onPoint);
+    axes[name] = analyzeAxis(g.series.columns[col], g.raw[col], g.series.tau0S, g.grid.m, estimator, c < 3 ? 'm/s^2' : 'deg/s', allanScratch(g.series.columns[0].length + 1, g.grid.m.length), onPoint);
   });
   const main = groups[0];
   const n = main.series.columns[0].length;
@@ -198,7 +199,6 @@ interface SensorSeries {
   offset: number;
   startS: number;
   endS: number;
-  scratch?: Float64Array;
 }
 
 function gridOf(series: UniformSeries, taus: TauSpec, estimator: AllanEstimator) {

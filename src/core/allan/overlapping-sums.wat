@@ -1,0 +1,133 @@
+;; The overlapping Allan kernel of allan-deviation.ts (overlappingSums, blockPair, blockSum) in
+;; WebAssembly with 128-bit SIMD (issue 18: ~2.5× the JS kernel's speed on this VM).
+;; Same arithmetic in the same order, so the same bits: the JS kernel's four accumulators
+;; s0..s3 are here two f64x2 lanes pairs (s0,s1) and (s2,s3); terms i ≡ j (mod 4) go to lane j
+;; within each 8192-sample block; the tail of a range goes into s0; a block's sum is
+;; (s0 + s1) + (s2 + s3). No fused multiply-add (plain f64x2.mul then f64x2.add), as in JS.
+;; Memory: x = phase f64[nPhase], ms = i32[count], out = f64[count], byte offsets given by the
+;; caller (wasm-kernel.ts). Compiled by scripts/build-wasm.mjs into overlapping-sums-wasm.ts.
+(module
+  (import "env" "progress" (func $progress (param f64)))
+  (memory (export "memory") 1)
+
+  ;; Σ over i in [from, end] of (x[i+2m] − 2x[i+m] + x[i])², lanes (s0,s1),(s2,s3) resumed from a01/a23
+  (func $blockSum (param $x i32) (param $end i32) (param $m i32) (param $from i32) (param $a01 v128) (param $a23 v128) (result f64)
+    (local $i i32) (local $pm i32) (local $p2 i32) (local $d v128) (local $s f64) (local $ds f64) (local $two v128) (local $p i32)
+    (local.set $two (f64x2.splat (f64.const 2)))
+    (local.set $pm (i32.shl (local.get $m) (i32.const 3)))
+    (local.set $p2 (i32.shl (local.get $m) (i32.const 4)))
+    (local.set $i (local.get $from))
+    (block $done
+      (loop $groups
+        (br_if $done (i32.gt_s (i32.add (local.get $i) (i32.const 3)) (local.get $end)))
+        (local.set $p (i32.add (local.get $x) (i32.shl (local.get $i) (i32.const 3))))
+        (local.set $d (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p2)))
+                                            (f64x2.mul (local.get $two) (v128.load (i32.add (local.get $p) (local.get $pm)))))
+                                 (v128.load (local.get $p))))
+        (local.set $a01 (f64x2.add (local.get $a01) (f64x2.mul (local.get $d) (local.get $d))))
+        (local.set $p (i32.add (local.get $p) (i32.const 16)))
+        (local.set $d (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p2)))
+                                            (f64x2.mul (local.get $two) (v128.load (i32.add (local.get $p) (local.get $pm)))))
+                                 (v128.load (local.get $p))))
+        (local.set $a23 (f64x2.add (local.get $a23) (f64x2.mul (local.get $d) (local.get $d))))
+        (local.set $i (i32.add (local.get $i) (i32.const 4)))
+        (br $groups)))
+    (local.set $s (f64x2.extract_lane 0 (local.get $a01)))
+    (block $tdone
+      (loop $tail
+        (br_if $tdone (i32.gt_s (local.get $i) (local.get $end)))
+        (local.set $p (i32.add (local.get $x) (i32.shl (local.get $i) (i32.const 3))))
+        (local.set $ds (f64.add (f64.sub (f64.load (i32.add (local.get $p) (local.get $p2)))
+                                         (f64.mul (f64.const 2) (f64.load (i32.add (local.get $p) (local.get $pm)))))
+                                (f64.load (local.get $p))))
+        (local.set $s (f64.add (local.get $s) (f64.mul (local.get $ds) (local.get $ds))))
+        (local.set $i (i32.add (local.get $i) (i32.const 1)))
+        (br $tail)))
+    (f64.add (f64.add (local.get $s) (f64x2.extract_lane 1 (local.get $a01)))
+             (f64.add (f64x2.extract_lane 0 (local.get $a23)) (f64x2.extract_lane 1 (local.get $a23)))))
+
+  (func $min (param $a i32) (param $b i32) (result i32)
+    (select (local.get $a) (local.get $b) (i32.lt_s (local.get $a) (local.get $b))))
+
+  (func $addOut (param $out i32) (param $k i32) (param $v f64)
+    (local $q i32)
+    (local.set $q (i32.add (local.get $out) (i32.shl (local.get $k) (i32.const 3))))
+    (f64.store (local.get $q) (f64.add (f64.load (local.get $q)) (local.get $v))))
+
+  ;; sums for m and 2m over the block [c, c + 8192) in one pass (x[i], x[i+2m] shared); 8191 = BLOCK − 1
+  (func $blockPair (param $x i32) (param $nPhase i32) (param $m i32) (param $c i32) (param $out i32) (param $k i32)
+    (local $endA i32) (local $endB i32) (local $i i32) (local $p i32) (local $pm i32) (local $p2 i32) (local $p4 i32)
+    (local $a01 v128) (local $a23 v128) (local $b01 v128) (local $b23 v128) (local $two v128)
+    (local $lo v128) (local $q v128) (local $d v128) (local $e v128)
+    (local.set $endA (call $min (i32.add (local.get $c) (i32.const 8191)) (i32.sub (i32.sub (local.get $nPhase) (i32.const 1)) (i32.shl (local.get $m) (i32.const 1)))))
+    (local.set $endB (call $min (i32.add (local.get $c) (i32.const 8191)) (i32.sub (i32.sub (local.get $nPhase) (i32.const 1)) (i32.shl (local.get $m) (i32.const 2)))))
+    (if (i32.lt_s (local.get $endB) (local.get $c))
+      (then
+        (call $addOut (local.get $out) (local.get $k)
+          (call $blockSum (local.get $x) (local.get $endA) (local.get $m) (local.get $c) (v128.const f64x2 0 0) (v128.const f64x2 0 0)))
+        (return)))
+    (local.set $two (f64x2.splat (f64.const 2)))
+    (local.set $pm (i32.shl (local.get $m) (i32.const 3)))
+    (local.set $p2 (i32.shl (local.get $m) (i32.const 4)))
+    (local.set $p4 (i32.shl (local.get $m) (i32.const 5)))
+    (local.set $i (local.get $c))
+    (block $done
+      (loop $groups
+        (br_if $done (i32.gt_s (i32.add (local.get $i) (i32.const 3)) (local.get $endB)))
+        (local.set $p (i32.add (local.get $x) (i32.shl (local.get $i) (i32.const 3))))
+        ;; lanes j = 0, 1
+        (local.set $lo (v128.load (local.get $p)))
+        (local.set $q (v128.load (i32.add (local.get $p) (local.get $p2))))
+        (local.set $d (f64x2.add (f64x2.sub (local.get $q) (f64x2.mul (local.get $two) (v128.load (i32.add (local.get $p) (local.get $pm))))) (local.get $lo)))
+        (local.set $e (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p4))) (f64x2.mul (local.get $two) (local.get $q))) (local.get $lo)))
+        (local.set $a01 (f64x2.add (local.get $a01) (f64x2.mul (local.get $d) (local.get $d))))
+        (local.set $b01 (f64x2.add (local.get $b01) (f64x2.mul (local.get $e) (local.get $e))))
+        ;; lanes j = 2, 3
+        (local.set $p (i32.add (local.get $p) (i32.const 16)))
+        (local.set $lo (v128.load (local.get $p)))
+        (local.set $q (v128.load (i32.add (local.get $p) (local.get $p2))))
+        (local.set $d (f64x2.add (f64x2.sub (local.get $q) (f64x2.mul (local.get $two) (v128.load (i32.add (local.get $p) (local.get $pm))))) (local.get $lo)))
+        (local.set $e (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p4))) (f64x2.mul (local.get $two) (local.get $q))) (local.get $lo)))
+        (local.set $a23 (f64x2.add (local.get $a23) (f64x2.mul (local.get $d) (local.get $d))))
+        (local.set $b23 (f64x2.add (local.get $b23) (f64x2.mul (local.get $e) (local.get $e))))
+        (local.set $i (i32.add (local.get $i) (i32.const 4)))
+        (br $groups)))
+    (call $addOut (local.get $out) (local.get $k)
+      (call $blockSum (local.get $x) (local.get $endA) (local.get $m) (local.get $i) (local.get $a01) (local.get $a23)))
+    (call $addOut (local.get $out) (i32.add (local.get $k) (i32.const 1))
+      (call $blockSum (local.get $x) (local.get $endB) (i32.shl (local.get $m) (i32.const 1)) (local.get $i) (local.get $b01) (local.get $b23))))
+
+  ;; overlappingSums(x, nPhase, ms, count, out): byte offsets into memory; ms i32[count], out f64[count]
+  (func (export "overlappingSums") (param $x i32) (param $nPhase i32) (param $ms i32) (param $count i32) (param $out i32)
+    (local $maxLast i32) (local $c i32) (local $b i32) (local $k i32) (local $m i32) (local $end i32)
+    (memory.fill (local.get $out) (i32.const 0) (i32.shl (local.get $count) (i32.const 3)))
+    (local.set $maxLast (i32.sub (i32.sub (local.get $nPhase) (i32.const 1))
+      (i32.shl (select (i32.load (local.get $ms)) (i32.const 1) (local.get $count)) (i32.const 1))))
+    (block $blocksDone
+      (loop $blocks
+        (br_if $blocksDone (i32.gt_s (local.get $c) (local.get $maxLast)))
+        (local.set $k (i32.const 0))
+        (block $msDone
+          (loop $eachM
+            (br_if $msDone (i32.ge_s (local.get $k) (local.get $count)))
+            (local.set $m (i32.load (i32.add (local.get $ms) (i32.shl (local.get $k) (i32.const 2)))))
+            (if (i32.and (i32.lt_s (i32.add (local.get $k) (i32.const 1)) (local.get $count))
+                         (i32.eq (i32.load (i32.add (local.get $ms) (i32.shl (i32.add (local.get $k) (i32.const 1)) (i32.const 2))))
+                                 (i32.shl (local.get $m) (i32.const 1))))
+              (then
+                (call $blockPair (local.get $x) (local.get $nPhase) (local.get $m) (local.get $c) (local.get $out) (local.get $k))
+                (local.set $k (i32.add (local.get $k) (i32.const 2))))
+              (else
+                (local.set $end (call $min (i32.add (local.get $c) (i32.const 8191))
+                  (i32.sub (i32.sub (local.get $nPhase) (i32.const 1)) (i32.shl (local.get $m) (i32.const 1)))))
+                (if (i32.ge_s (local.get $end) (local.get $c))
+                  (then (call $addOut (local.get $out) (local.get $k)
+                    (call $blockSum (local.get $x) (local.get $end) (local.get $m) (local.get $c) (v128.const f64x2 0 0) (v128.const f64x2 0 0)))))
+                (local.set $k (i32.add (local.get $k) (i32.const 1)))))
+            (br $eachM)))
+        (if (i32.eq (i32.and (local.get $b) (i32.const 63)) (i32.const 63))
+          (then (call $progress (f64.div (f64.convert_i32_s (local.get $c)) (f64.convert_i32_s (local.get $maxLast))))))
+        (local.set $c (i32.add (local.get $c) (i32.const 8192)))
+        (local.set $b (i32.add (local.get $b) (i32.const 1)))
+        (br $blocks))))
+)

@@ -1,0 +1,109 @@
+import { OVERLAPPING_SUMS_WASM } from './overlapping-sums-wasm.ts';
+
+/**
+ * The overlapping Allan kernel in WebAssembly SIMD (overlapping-sums.wat), with the JS kernel of
+ * allan-deviation.ts as the fallback where WebAssembly or its SIMD is missing (iOS before 16.4) or
+ * refused (a CSP without 'wasm-unsafe-eval'). Both give the same bits (tests/core/allan/wasm-kernel).
+ *
+ * The phase array lives in the module's memory: `allanScratch` hands out a Float64Array view of
+ * it, the caller fills it (phaseFromRate) and `wasmOverlappingSums` reads it in place, no copy.
+ * One instance per thread (each worker and the CLI's helper thread load their own).
+ */
+
+/** The few WebAssembly and base64 globals used (core's tsconfig has no DOM lib; Node and browsers have them). */
+interface WasmMemory {
+  readonly buffer: ArrayBuffer;
+  grow(pages: number): number;
+}
+interface Globals {
+  WebAssembly?: {
+    Module: new (bytes: Uint8Array) => object;
+    Instance: new (module: object, imports: object) => { exports: unknown };
+  };
+  atob?: (base64: string) => string;
+}
+
+interface KernelExports {
+  memory: WasmMemory;
+  overlappingSums(x: number, nPhase: number, ms: number, count: number, out: number): void;
+}
+
+let kernel: KernelExports | null | undefined;
+let onBlock: ((fraction: number) => void) | undefined;
+let plain: Float64Array | undefined;
+
+/** The instance, or null when this engine cannot run it (then the JS kernel runs). */
+function instance(): KernelExports | null {
+  if (kernel !== undefined) return kernel;
+  const { WebAssembly: wasm, atob } = globalThis as unknown as Globals;
+  try {
+    if (!wasm || !atob) throw new Error('no WebAssembly');
+    const bytes = Uint8Array.from(atob(OVERLAPPING_SUMS_WASM), (c) => c.charCodeAt(0));
+    // synchronous compile: allowed for a module this small even on a main thread (Chrome: ≤ 4 kB)
+    const module = new wasm.Module(bytes);
+    const env = { progress: (f: number) => onBlock?.(f) };
+    kernel = new wasm.Instance(module, { env }).exports as KernelExports;
+  } catch {
+    kernel = null; // no WebAssembly, no SIMD, or compilation refused
+  }
+  return kernel;
+}
+
+/** For tests: run as an engine without WebAssembly would (true), or load it again (false). */
+export function disableWasmKernelForTests(disabled: boolean): void {
+  kernel = disabled ? null : undefined;
+  plain = undefined;
+}
+
+/** True when the WebAssembly kernel runs on this engine. */
+export function wasmKernelAvailable(): boolean {
+  return instance() !== null;
+}
+
+const align = (bytes: number) => Math.ceil(bytes / 16) * 16;
+
+/**
+ * A Float64Array of `nPhase` values for the phase of one axis: in the kernel's memory when it
+ * runs (with room after it for `mCount` averaging factors and their sums), else a plain array
+ * (one per length, reused). A view stays valid until a call on this thread with a larger size
+ * (growing the memory detaches old views): take one per axis, right before using it.
+ */
+export function allanScratch(nPhase: number, mCount: number): Float64Array {
+  const k = instance();
+  if (!k) return plain?.length === nPhase ? plain : (plain = new Float64Array(nPhase));
+  const need = align(nPhase * 8) + align(mCount * 4) + mCount * 8;
+  const have = k.memory.buffer.byteLength;
+  if (need > have) k.memory.grow(Math.ceil((need - have) / 65536));
+  return new Float64Array(k.memory.buffer, 0, nPhase);
+}
+
+/**
+ * overlappingSums (allan-deviation.ts) for a phase `x` that `allanScratch` handed out: true when
+ * the WebAssembly kernel wrote the sums into `out`, false when the caller must run the JS kernel
+ * (no WebAssembly here, x elsewhere, or no room for the ms). `progress` is called as the JS
+ * kernel's onBlock is (every 64 blocks); an exception it throws (a cancel) ends the call.
+ */
+export function wasmOverlappingSums(
+  x: Float64Array,
+  nPhase: number,
+  ms: readonly number[],
+  out: Float64Array,
+  progress?: (fraction: number) => void,
+): boolean {
+  const k = kernel; // only an instance that handed out x can own it
+  if (!k || x.buffer !== k.memory.buffer || x.byteOffset !== 0 || x.length < nPhase) return false;
+  const msAt = align(x.length * 8);
+  const outAt = msAt + align(ms.length * 4);
+  if (outAt + ms.length * 8 > k.memory.buffer.byteLength) return false;
+  if (outAt + ms.length * 8 >= 2 ** 31) return false; // byte offsets are i32 in the module
+  if (ms.some((m) => !Number.isInteger(m) || m < 1 || 2 * m > nPhase - 1)) return false; // allanDeviation's usable m only
+  new Int32Array(k.memory.buffer, msAt, ms.length).set(ms);
+  onBlock = progress;
+  try {
+    k.overlappingSums(0, nPhase, msAt, ms.length, outAt);
+  } finally {
+    onBlock = undefined;
+  }
+  out.set(new Float64Array(k.memory.buffer, outAt, ms.length));
+  return true;
+}
