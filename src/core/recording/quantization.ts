@@ -20,6 +20,19 @@ const MAX_SCAN = 200_000; // enough samples to see the grid; keeps an 8-hour rec
 const GRID_TOLERANCE = 1e-3; // |v/q − round(v/q)|: float32 storage of 0.1·k (k < 2000) is within 1e-4
 
 export function detectQuantization(values: Column): QuantizationResult {
+  return detect(values, false);
+}
+
+/**
+ * The step of detectQuantization alone (the same step, or null), for callers that need no
+ * on-grid share: a candidate grid is given up once more than 1 % of the values missed it
+ * (it can no longer pass), so unrounded data cost one pass less per candidate (issue 18).
+ */
+export function quantizationStep(values: Column): number | null {
+  return detect(values, true).step;
+}
+
+function detect(values: Column, stepOnly: boolean): QuantizationResult {
   const n = Math.min(values.length, MAX_SCAN);
   if (n < 3) return { step: null, onGridFraction: 0, distinctValues: n };
   const diffs = new Float64Array(n);
@@ -61,7 +74,7 @@ export function detectQuantization(values: Column): QuantizationResult {
     const fine = distinct.size > 3 ? [Number(raw.toPrecision(6)), raw] : [];
     for (const candidate of [...[1, 2, 3].map((p) => Number(raw.toPrecision(p))), ...fine]) {
       if (!(candidate > floor) || Math.abs(candidate - raw) > 0.05 * raw) continue;
-      const fraction = onGridFraction(values, n, candidate);
+      const fraction = onGridFraction(values, n, candidate, stepOnly);
       if (fraction > best.fraction) best = { step: candidate, fraction };
       if (fraction > 0.99) break;
     }
@@ -86,11 +99,18 @@ function fittedStep(values: Column, n: number, guess: number): number {
   return den > 0 ? num / den : guess;
 }
 
-function onGridFraction(values: Column, n: number, q: number): number {
+/**
+ * Share of the n values on the grid k·q. With `giveUp`, returns as soon as the share can no
+ * longer exceed 0.99 (then a bound ≤ 0.99, not the share): the step chosen is the first
+ * candidate over 0.99, so it is the same either way.
+ */
+function onGridFraction(values: Column, n: number, q: number, giveUp = false): number {
   let onGrid = 0;
+  let missed = 0;
   for (let i = 0; i < n; i++) {
     const r = values[i] / q;
     if (Math.abs(r - Math.round(r)) < GRID_TOLERANCE) onGrid++;
+    else if (giveUp && (n - ++missed) / n <= 0.99) return (n - missed) / n;
   }
   return onGrid / n;
 }

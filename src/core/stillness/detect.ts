@@ -1,5 +1,5 @@
 import type { Recording } from '../recording/recording.ts';
-import { detectQuantization } from '../recording/quantization.ts';
+import { quantizationStep } from '../recording/quantization.ts';
 import { selectKth } from '../recording/select.ts';
 import { windowCapacity, windowSums } from './window-sums.ts';
 
@@ -132,10 +132,31 @@ function quantile(values: Float64Array, p: number): number {
   return selectKth(values.slice(), Math.min(n - 1, Math.max(0, Math.floor(p * (n - 1)))));
 }
 
-function median(values: number[]): number {
-  if (values.length === 0) return NaN;
-  const a = Float64Array.from(values);
-  return quantile(a, 0.5);
+/** a[w] for the windows w of `ws`, in their order. */
+function pick(a: Float64Array, ws: Int32Array): Float64Array {
+  const out = new Float64Array(ws.length);
+  for (let k = 0; k < ws.length; k++) out[k] = a[ws[k]];
+  return out;
+}
+
+/** a[w·stride + c] for the windows w of `ws` (one channel of the window means). */
+function strided(a: Float64Array, ws: Int32Array, stride: number, c: number): Float64Array {
+  const out = new Float64Array(ws.length);
+  for (let k = 0; k < ws.length; k++) out[k] = a[ws[k] * stride + c];
+  return out;
+}
+
+/** The windows w of `ws` with a[w] ≤ cut, in their order (NaN never is). */
+function atMost(ws: Int32Array, a: Float64Array, cut: number): Int32Array {
+  const out = new Int32Array(ws.length);
+  let k = 0;
+  for (let i = 0; i < ws.length; i++) if (a[ws[i]] <= cut) out[k++] = ws[i];
+  return out.subarray(0, k);
+}
+
+/** |f̄_a − f̄_b|, m/s²: the change of the mean specific force between windows a and b. */
+function forceChange(mean: Float64Array, a: number, b: number): number {
+  return Math.hypot(mean[a * 6 + 3] - mean[b * 6 + 3], mean[a * 6 + 4] - mean[b * 6 + 4], mean[a * 6 + 5] - mean[b * 6 + 5]);
 }
 
 /** Samples that show a rounding grid (as the Allan test's QUANTIZATION_SCAN): 8 hours cost 60 ms more. */
@@ -144,7 +165,7 @@ const QUANTIZATION_SCAN = 20_000;
 function roundingStep(cols: Recording['gyroDps']): number {
   let q = 0;
   for (const c of cols) {
-    const step = detectQuantization(c.subarray(0, QUANTIZATION_SCAN)).step;
+    const step = quantizationStep(c.subarray(0, QUANTIZATION_SCAN));
     if (step !== null && step > q) q = step;
   }
   return q;
@@ -174,8 +195,9 @@ export function detectStillness(rec: Recording, options: StillnessOptions = {}):
   const chans = [gx, gy, gz, ax, ay, az];
   const nw = windowSums(rec, startS, W, windowsOfSpan, first, cnt, last, S, win);
 
-  // Window statistics.
-  const valid: number[] = [];
+  // Window statistics (typed arrays and plain loops: 28 800 windows for 8 hours, issue 18).
+  const validAll = new Int32Array(nw);
+  let nv = 0;
   const mean = new Float64Array(nw * 6);
   const sG = new Float64Array(nw);
   const sA = new Float64Array(nw);
@@ -183,7 +205,7 @@ export function detectStillness(rec: Recording, options: StillnessOptions = {}):
   for (let w = 0; w < nw; w++) {
     const m = cnt[w];
     if (m < MIN_WINDOW_SAMPLES) continue;
-    valid.push(w);
+    validAll[nv++] = w;
     const o = w * 12;
     const i0 = first[w];
     let vg = 0;
@@ -201,20 +223,19 @@ export function detectStillness(rec: Recording, options: StillnessOptions = {}):
     normF[w] = Math.hypot(mean[w * 6 + 3], mean[w * 6 + 4], mean[w * 6 + 5]);
   }
 
-  const nv = valid.length;
-  const pick = (a: Float64Array) => Float64Array.from(valid, (w) => a[w]);
-  const quietLevel = (values: Float64Array) => quantile(values, QUIET_FRACTION / 2);
-  const sGv = pick(sG);
-  const sAv = pick(sA);
-  const mSG = nv ? quietLevel(sGv) : 0;
-  const mSA = nv ? quietLevel(sAv) : 0;
+  const valid = validAll.subarray(0, nv);
+  const sGv = pick(sG, valid);
+  const sAv = pick(sA, valid);
+  const mSG = nv ? quantile(sGv, QUIET_FRACTION / 2) : 0;
+  const mSA = nv ? quantile(sAv, QUIET_FRACTION / 2) : 0;
   // Bias and gravity reference from the quiet quarter of their own statistic.
   const gCut = nv ? quantile(sGv, QUIET_FRACTION) : 0;
   const aCut = nv ? quantile(sAv, QUIET_FRACTION) : 0;
-  const quietG = valid.filter((w) => sG[w] <= gCut);
-  const quietA = valid.filter((w) => sA[w] <= aCut);
-  const bias: [number, number, number] = [0, 1, 2].map((c) => (quietG.length ? median(quietG.map((w) => mean[w * 6 + c])) : 0)) as [number, number, number];
-  const gRef = quietA.length ? median(quietA.map((w) => normF[w])) : 0;
+  const quietG = atMost(valid, sG, gCut);
+  const quietA = atMost(valid, sA, aCut);
+  const bias: [number, number, number] = [0, 0, 0];
+  for (let c = 0; c < 3; c++) bias[c] = quietG.length ? quantile(strided(mean, quietG, 6, c), 0.5) : 0;
+  const gRef = quietA.length ? quantile(pick(normF, quietA), 0.5) : 0;
   const rG = new Float64Array(nw);
   for (const w of valid) rG[w] = Math.hypot(mean[w * 6] - bias[0], mean[w * 6 + 1] - bias[1], mean[w * 6 + 2] - bias[2]);
   // cA: the smaller of the changes to the previous and to the next window, so that the still
@@ -222,22 +243,20 @@ export function detectStillness(rec: Recording, options: StillnessOptions = {}):
   // data (no window in between) the change to the window before the hole counts alone (a pose
   // changed while nothing was recorded).
   const cA = new Float64Array(nw).fill(NaN);
-  const change = (a: number, b: number) =>
-    Math.hypot(mean[a * 6 + 3] - mean[b * 6 + 3], mean[a * 6 + 4] - mean[b * 6 + 4], mean[a * 6 + 5] - mean[b * 6 + 5]);
   for (let k = 0; k < nv; k++) {
     const w = valid[k];
     const p = k > 0 ? valid[k - 1] : -1;
     const q = k + 1 < nv ? valid[k + 1] : -1;
-    const dp = p >= 0 ? change(w, p) : NaN;
-    const dq = q >= 0 && win[q] === win[w] + 1 ? change(w, q) : NaN;
+    const dp = p >= 0 ? forceChange(mean, w, p) : NaN;
+    const dq = q >= 0 && win[q] === win[w] + 1 ? forceChange(mean, w, q) : NaN;
     if (p >= 0 && win[p] < win[w] - 1) cA[w] = dp;
     else if (Number.isNaN(dp)) cA[w] = dq;
     else if (Number.isNaN(dq)) cA[w] = dp;
     else cA[w] = Math.min(dp, dq);
   }
-  const mRG = nv ? quietLevel(pick(rG)) : 0;
-  const cAv = Float64Array.from(valid.filter((w) => !Number.isNaN(cA[w])), (w) => cA[w]);
-  const mCA = cAv.length ? quietLevel(cAv) : 0;
+  const mRG = nv ? quantile(pick(rG, valid), QUIET_FRACTION / 2) : 0;
+  const cAv = pick(cA, atMost(valid, cA, Infinity)); // the windows with a cA (not NaN)
+  const mCA = cAv.length ? quantile(cAv, QUIET_FRACTION / 2) : 0;
 
   const qG = roundingStep(rec.gyroDps);
   const qA = roundingStep(rec.accMps2);
