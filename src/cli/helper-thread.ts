@@ -107,7 +107,7 @@ const ACC = AXIS_NAMES.filter((a) => a.startsWith('acc'));
 export async function analyzeAllanOnTwoThreads(rec: Recording, options: AllanOptions): Promise<AllanResult> {
   const h = helper();
   if (!h || options.axes || rec.native || rec.timeS.length < 100_000) return analyzeAllan(rec, options);
-  const theirs = h.run<HelperAllan>({ kind: 'allan', rec, options: { ...options, axes: GYRO } });
+  const theirs = h.run<HelperAllan>({ kind: 'allan', rec, options: { ...options, axes: GYRO, recordNotes: false } });
   let mine: AllanResult;
   try {
     mine = analyzeAllan(rec, { ...options, axes: ACC });

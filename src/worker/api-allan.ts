@@ -133,8 +133,8 @@ function runAnalysis(rec: Recording, options: AllanOptions, jobId: number, onPro
           finish();
           return reject(m.problem ? new DataError(m.problem) : new Error(m.message));
         }
-        parts.push(m.result);
-        if (parts.length === jobs.length) {
+        parts[k] = m.result; // in group order, whichever finishes first: the merge keeps part 0's record notes
+        if (parts.filter(Boolean).length === jobs.length) {
           finish();
           resolve(mergeAllanResults(parts));
         }
@@ -143,7 +143,7 @@ function runAnalysis(rec: Recording, options: AllanOptions, jobId: number, onPro
         finish();
         reject(new DataError({ text: T('allanStopped', { why: e.message || T('workerError') }) }));
       };
-      job.postMessage({ rec, options: { ...options, axes: groups[k] } });
+      job.postMessage({ rec, options: { ...options, axes: groups[k], recordNotes: k === 0 } }); // merge keeps part 0's record notes
     });
   });
 }

@@ -29,6 +29,12 @@ export interface AllanOptions {
    * each computes its axes, `mergeAllanResults` joins them (the shared parts are identical).
    */
   axes?: readonly AxisName[];
+  /**
+   * Leave out the notes about the whole record (stillness, issue 14): for the second and later
+   * parts of a split analysis, whose record notes `mergeAllanResults` drops (it keeps the first
+   * part's). Saves a full pass over the six channels per extra thread.
+   */
+  recordNotes?: boolean;
 }
 
 /** Chrome-style rounding of the samples to a step q, and what it means for the curve. */
@@ -149,7 +155,7 @@ export function analyzeAllan(
     notes.push(note, ...g.grid.notes);
   }
   if (options.calibration) notes.push(T('compensatedWith', { name: options.calibration.name ?? T('unnamedProfile') }));
-  notes.push(...allanMotionNotes(rec, fromS, toS)); // issue 14: stillness
+  if (options.recordNotes !== false) notes.push(...allanMotionNotes(rec, fromS, toS)); // issue 14: stillness
   const axes = {} as Record<AxisName, AllanAxis>;
   wanted.forEach((name, k) => {
     const c = AXIS_NAMES.indexOf(name);
@@ -251,7 +257,11 @@ function clockOf(g: SensorSeries): AllanClock {
   };
 }
 
-/** Joins analyses of disjoint axis subsets of the same recording and options (axes in order). */
+/**
+ * Joins analyses of disjoint axis subsets of the same recording and options (axes in order). The
+ * record-level parts (span, timing, notes) are the first part's: later parts may be run with
+ * `recordNotes: false`.
+ */
 export function mergeAllanResults(parts: AllanResult[]): AllanResult {
   if (parts.length === 0) throw new Error('mergeAllanResults: nothing to merge');
   const axes = {} as Record<AxisName, AllanAxis>;
