@@ -139,6 +139,86 @@ export class FrameClock {
     return this.slot;
   }
 
+  /**
+   * push(timeS[i]) for i in [start, end), in one loop (the analyses' batch: 2.9 M stamps for
+   * 8 hours at 100 Hz, issue 18). With `slots`, slot of sample i goes to slots[i − start], moves
+   * of late samples applied. Also returns the time and the slots spanned by the intervals that
+   * are no gap (timing.ts). The usual sample (one slot on, no hole pending, no gap) is done
+   * with the state in locals and the same arithmetic in the same order as push; anything else
+   * goes through push itself, so counts and slots are bit-identical to pushing one by one.
+   */
+  pushAll(timeS: Float64Array, start: number, end: number, slots?: Float64Array): { spannedS: number; spannedSlots: number } {
+    const T = this.periodS;
+    const gapS = this.gapThresholdS;
+    const c = this.counts;
+    let spannedS = 0;
+    let spannedSlots = 0;
+    let prevSlot = this.slot;
+    let slot = this.slot;
+    let expectS = this.expectS;
+    let lastT = this.lastT;
+    let sumSq = c.residualSumSq;
+    let count = c.residualCount;
+    let pushed = this.n;
+    let fast = 0; // samples since the state was last written back
+    for (let i = start; i < end; i++) {
+      const tS = timeS[i];
+      if (pushed > 0 && this.holes.length === 0 && tS - lastT <= gapS && Math.round((tS - expectS) / T) === 1) {
+        // push's path for step = 1: the next slot, nothing late, no hole
+        lastT = tS;
+        slot += 1;
+        expectS += T; // step · T with step = 1
+        const residual = tS - expectS;
+        sumSq += residual * residual;
+        count++;
+        expectS += PHASE_GAIN * residual;
+        pushed++;
+        fast++;
+        if (slots) slots[i - start] = slot;
+        if (i > start) {
+          spannedS += tS - timeS[i - 1];
+          spannedSlots += slot - prevSlot;
+        }
+        prevSlot = slot;
+        continue;
+      }
+      if (fast) {
+        this.writeBack(slot, expectS, lastT, pushed, sumSq, count);
+        fast = 0;
+      }
+      const s = this.push(tS);
+      if (slots) {
+        slots[i - start] = s;
+        for (const run of this.shifts) for (let j = 1; j <= run; j++) slots[i - start - j] -= 1;
+      }
+      if (i > start && !this.lastWasGap) {
+        spannedS += tS - timeS[i - 1];
+        spannedSlots += s - prevSlot; // telescopes to last − first slot, shifts included
+      }
+      prevSlot = s;
+      slot = this.slot;
+      expectS = this.expectS;
+      lastT = this.lastT;
+      pushed = this.n;
+      sumSq = c.residualSumSq;
+      count = c.residualCount;
+    }
+    if (fast) this.writeBack(slot, expectS, lastT, pushed, sumSq, count);
+    return { spannedS, spannedSlots };
+  }
+
+  /** The state after pushAll's own pushes, as push would have left it (no shifts, no gap). */
+  private writeBack(slot: number, expectS: number, lastT: number, pushed: number, sumSq: number, count: number): void {
+    this.slot = slot;
+    this.expectS = expectS;
+    this.lastT = lastT;
+    this.n = pushed;
+    this.lastWasGap = false;
+    if (this.shifts.length) this.shifts.length = 0;
+    this.counts.residualSumSq = sumSq;
+    this.counts.residualCount = count;
+  }
+
   /** Counts the open holes into the longest one (call once after the last push). */
   closeHole(): void {
     this.forgetOldHoles(Infinity);

@@ -81,21 +81,8 @@ export function periodGuess(dt: Float64Array): number {
 
 function runClock(timeS: Float64Array, start: number, end: number, periodS: number, slots?: Float64Array) {
   const clock = new FrameClock(periodS);
-  let spannedS = 0;
-  let spannedSlots = 0;
-  let prevSlot = 0;
-  for (let i = start; i < end; i++) {
-    const s = clock.push(timeS[i]);
-    if (slots) {
-      slots[i - start] = s;
-      for (const run of clock.shifts) for (let j = 1; j <= run; j++) slots[i - start - j] -= 1;
-    }
-    if (i > start && !clock.lastWasGap) {
-      spannedS += timeS[i] - timeS[i - 1];
-      spannedSlots += s - prevSlot; // telescopes to last − first slot, shifts included
-    }
-    prevSlot = s;
-  }
+  // one push per stamp, in one loop (FrameClock.pushAll: the same counts and slots)
+  const { spannedS, spannedSlots } = clock.pushAll(timeS, start, end, slots);
   clock.closeHole();
   return { clock, spannedS, spannedSlots };
 }
