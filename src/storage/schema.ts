@@ -5,7 +5,11 @@ import type { CalibrationProfile } from '../core/calibration/profile.ts';
 /** What a session is for; decides which screen opens it. */
 export type ExperimentKind = 'free' | 'allan' | 'calibration' | 'leveling' | 'drift' | 'imported' | 'example';
 
-export type SessionStatus = 'recording' | 'complete' | 'interrupted';
+/**
+ * 'importing': an import being saved in several transactions (import-save.ts); never listed, and
+ * deleted at the next start when its page died before the last transaction.
+ */
+export type SessionStatus = 'recording' | 'complete' | 'interrupted' | 'importing';
 
 /** One session's metadata row. Samples live in `chunks`. */
 export interface SessionRecord {

@@ -1,9 +1,13 @@
 import type { Recording, Step, Gap } from '../core/recording/recording.ts';
-import { chunkBytes, chunkStream, recordingChunks, unpackChunks, unpackStream } from './chunks.ts';
+import { unpackChunks, unpackStream } from './chunks.ts';
 import type { LabDatabase } from './db.ts';
 import type { ChunkRecord, ExperimentKind, SessionRecord } from './schema.ts';
 import { SessionGoneError, SessionRecordingError, storageProblem } from './errors.ts';
-import { overviewKeys, SessionOverviewBuilder } from './overview-store.ts';
+import { overviewKeys } from './overview-store.ts';
+import { abandon, addChunkTotals, emptySession, newSessionId } from './session-totals.ts';
+
+export { newSessionId } from './session-totals.ts';
+export { saveRecordingAsSession, IMPORT_CHUNKS_PER_TX } from './import-save.ts';
 
 /**
  * Session verbs over IndexedDB. Chunks are appended with relaxed durability, each in one
@@ -19,49 +23,10 @@ export interface NewSession {
   gaps?: Gap[];
 }
 
-export function newSessionId(): string {
-  return crypto.randomUUID();
-}
-
-function emptySession(id: string, init: NewSession, status: SessionRecord['status']): SessionRecord {
-  return {
-    id,
-    name: init.name,
-    kind: init.kind,
-    status,
-    createdEpochMs: init.createdEpochMs,
-    updatedEpochMs: init.createdEpochMs,
-    meta: init.meta,
-    steps: init.steps ?? [],
-    gaps: init.gaps ?? [],
-    sampleCount: 0,
-    firstTimeS: NaN,
-    lastTimeS: NaN,
-    chunkCount: 0,
-    bytes: 0,
-  };
-}
-
 export async function createSession(db: LabDatabase, init: NewSession): Promise<SessionRecord> {
   const s = emptySession(newSessionId(), init, 'recording');
   await db.put('sessions', s);
   return s;
-}
-
-function addChunkTotals(s: SessionRecord, c: ChunkRecord): void {
-  const n = c.dtS.length;
-  if (n === 0) return;
-  if (s.sampleCount === 0) s.firstTimeS = c.t0S;
-  s.lastTimeS = c.t0S + c.dtS[n - 1];
-  s.sampleCount += n;
-  s.chunkCount = Math.max(s.chunkCount, c.seq + 1);
-  s.bytes += chunkBytes(c);
-}
-
-/** Abort a transaction whose failure the caller reports itself (no unhandled `done` rejection). */
-function abandon(tx: { abort(): void; done: Promise<void> }): void {
-  tx.done.catch(() => undefined);
-  tx.abort();
 }
 
 /**
@@ -132,56 +97,10 @@ export async function closeSession(
   return next;
 }
 
-/**
- * Store a whole recording as a new, complete session in ONE transaction: an import either fully
- * succeeds or writes nothing.
- */
-export async function saveRecordingAsSession(
-  db: LabDatabase,
-  rec: Recording,
-  init: Omit<NewSession, 'meta' | 'steps' | 'gaps'> & Partial<Pick<SessionRecord, 'sampleRateHz' | 'quantization'>>,
-): Promise<SessionRecord> {
-  const id = newSessionId();
-  const s = emptySession(id, { ...init, meta: rec.meta, steps: rec.steps, gaps: rec.gaps }, 'complete');
-  s.sampleRateHz = init.sampleRateHz;
-  s.quantization = init.quantization;
-  const streams = rec.native ? [...chunkStream(id, 'acc', rec.native.acc), ...chunkStream(id, 'gyro', rec.native.gyro)] : [];
-  for (const c of streams) s.bytes += c.dtS.byteLength + c.values.byteLength;
-  // the plot's pyramid, built once here and written with the chunks (overview-store.ts)
-  const overview = new SessionOverviewBuilder();
-  const tx = db.transaction(['sessions', 'chunks', 'streams', 'overviews'], 'readwrite', { durability: 'strict' });
-  const writes: Promise<unknown>[] = [];
-  try {
-    const store = tx.objectStore('chunks');
-    // each chunk stored as it is made (put clones it): never all 8 h of chunks at once (issue 18)
-    for (const c of recordingChunks(id, rec)) {
-      addChunkTotals(s, c);
-      overview.add(c);
-      writes.push(store.put(c));
-    }
-    writes.push(tx.objectStore('sessions').put(s)); // its totals now complete; one transaction all the same
-    for (const r of overview.records(id)) writes.push(tx.objectStore('overviews').put(r));
-    const streamStore = tx.objectStore('streams');
-    for (const c of streams) writes.push(streamStore.put(c));
-    await Promise.all([...writes, tx.done]);
-  } catch (e) {
-    // A synchronous DataCloneError or a QuotaExceededError: undo every write of this import.
-    try {
-      tx.abort();
-    } catch {
-      /* already aborted */
-    }
-    tx.done.catch(() => undefined);
-    // the requests already made now reject with AbortError: this error is the one to report
-    for (const w of writes) w.catch(() => undefined);
-    throw e;
-  }
-  return s;
-}
-
+/** The stored sessions, newest first; an import still being saved (status 'importing') is not one yet. */
 export async function listSessions(db: LabDatabase): Promise<SessionRecord[]> {
   const all = await db.getAllFromIndex('sessions', 'by-created');
-  return all.reverse();
+  return all.filter((s) => s.status !== 'importing').reverse();
 }
 
 export function getSession(db: LabDatabase, id: string): Promise<SessionRecord | undefined> {
@@ -252,17 +171,25 @@ export async function readRecording(db: LabDatabase, id: string): Promise<Record
  * them 'interrupted' and note the gap at their end. `stillRecording` says which ids a live page
  * still owns (Web Locks), so a second tab does not steal them. A session whose mark cannot be
  * written (a full disk) stays as it is, in `notClosed`, and is tried again at the next start:
- * its samples are all there, and it can still be exported or deleted. Never throws for one
+ * its samples are all there, and it can still be exported or deleted. An import whose save was
+ * cut off (status 'importing', its lock not held by a live page) is deleted with what it wrote:
+ * it was never shown, and the file is still there to import again. Never throws for one
  * session's write; the boot goes on.
  */
 export async function recoverInterrupted(
   db: LabDatabase,
   stillRecording: (id: string) => boolean,
   nowEpochMs: number,
-): Promise<{ recovered: SessionRecord[]; notClosed: { id: string; full: boolean }[] }> {
+): Promise<{ recovered: SessionRecord[]; notClosed: { id: string; full: boolean }[]; discardedImports: string[] }> {
   const recovered: SessionRecord[] = [];
   const notClosed: { id: string; full: boolean }[] = [];
+  const discardedImports: string[] = [];
   for (const s of await db.getAll('sessions')) {
+    if (s.status === 'importing' && !stillRecording(s.id)) {
+      // deletes need no quota; one that fails anyway is tried again at the next start
+      await deleteSession(db, s.id).then(() => discardedImports.push(s.id), () => undefined);
+      continue;
+    }
     if (s.status !== 'recording' || stillRecording(s.id)) continue;
     const gaps: Gap[] = Number.isFinite(s.lastTimeS)
       ? [...s.gaps, { startS: s.lastTimeS, endS: s.lastTimeS, reason: 'interrupted' }]
@@ -273,7 +200,7 @@ export async function recoverInterrupted(
       notClosed.push({ id: s.id, full: storageProblem(e) === 'full' });
     }
   }
-  return { recovered, notClosed };
+  return { recovered, notClosed, discardedImports };
 }
 
 /**

@@ -1,0 +1,133 @@
+import type { Recording } from '../core/recording/recording.ts';
+import { chunkStream, recordingChunks } from './chunks.ts';
+import type { LabDatabase } from './db.ts';
+import { SessionGoneError } from './errors.ts';
+import { SessionOverviewBuilder } from './overview-store.ts';
+import type { ChunkRecord, SessionRecord, StreamChunkRecord } from './schema.ts';
+import { deleteSession, type NewSession } from './session-store.ts';
+import { abandon, addChunkTotals, emptySession, newSessionId } from './session-totals.ts';
+
+/**
+ * Chunks written per transaction when an import is saved: 600 one-second chunks (10 min, ~1.7 MB
+ * at 100 Hz). Chromium keeps every value of a transaction (in the worker and in the browser
+ * process) until it commits, so the 28 800 chunks of an 8-hour file in one transaction were the
+ * import's memory peak (issue 18: +250 MB over the parsed file, measured in bench/import.bench.ts).
+ */
+export const IMPORT_CHUNKS_PER_TX = 600;
+
+/**
+ * The Web Lock an import holds while it saves: the recorder's prefix (ui/recording/session-locks.ts,
+ * which storage may not import), so that the start of another tab (main.ts → recoverInterrupted,
+ * `stillRecording`) leaves a save in progress alone instead of deleting it as abandoned.
+ */
+const LOCK_PREFIX = 'inertial-lab-recording:';
+
+/**
+ * Store a whole recording as a new, complete session, in bounded transactions: the session row
+ * first, with status 'importing' (listSessions does not show it, and recoverInterrupted deletes
+ * it at the next start when the page died mid-save), then the chunks IMPORT_CHUNKS_PER_TX at a
+ * time, then the own-clock streams, then in one last strict transaction the overview pyramid and
+ * the row as 'complete' with its totals. Any failure (a full disk at a commit, a value that cannot
+ * be cloned, the row deleted meanwhile) deletes what was written and throws: an import either
+ * fully succeeds or leaves nothing visible.
+ */
+export async function saveRecordingAsSession(
+  db: LabDatabase,
+  rec: Recording,
+  init: Omit<NewSession, 'meta' | 'steps' | 'gaps'> & Partial<Pick<SessionRecord, 'sampleRateHz' | 'quantization'>>,
+  opts: { chunksPerTx?: number } = {},
+): Promise<SessionRecord> {
+  const perTx = Math.max(1, opts.chunksPerTx ?? IMPORT_CHUNKS_PER_TX);
+  const id = newSessionId();
+  const s = emptySession(id, { ...init, meta: rec.meta, steps: rec.steps, gaps: rec.gaps }, 'importing');
+  s.sampleRateHz = init.sampleRateHz;
+  s.quantization = init.quantization;
+  await db.put('sessions', s); // nothing else is written when this fails (DataCloneError, full disk)
+  const release = holdLock(id);
+  try {
+    // the plot's pyramid, built once here as the chunks go by (overview-store.ts)
+    const overview = new SessionOverviewBuilder();
+    let batch: ChunkRecord[] = [];
+    for (const c of recordingChunks(id, rec)) {
+      addChunkTotals(s, c);
+      overview.add(c);
+      batch.push(c);
+      if (batch.length === perTx) {
+        await putAll(db, 'chunks', batch);
+        batch = []; // each batch's chunks can go once committed (put cloned them)
+      }
+    }
+    if (batch.length) await putAll(db, 'chunks', batch);
+    batch = [];
+    if (rec.native) {
+      const streams = [...chunkStream(id, 'acc', rec.native.acc), ...chunkStream(id, 'gyro', rec.native.gyro)];
+      for (const c of streams) s.bytes += c.dtS.byteLength + c.values.byteLength;
+      for (let i = 0; i < streams.length; i += perTx) await putAll(db, 'streams', streams.slice(i, i + perTx));
+    }
+    s.status = 'complete';
+    const tx = db.transaction(['sessions', 'overviews'], 'readwrite', { durability: 'strict' });
+    const row = await tx.objectStore('sessions').get(id);
+    if (row?.status !== 'importing') {
+      // another tab's start took it for abandoned and deleted it: its chunks may be gone too
+      abandon(tx);
+      throw new SessionGoneError(id);
+    }
+    const writes: Promise<unknown>[] = overview.records(id).map((r) => tx.objectStore('overviews').put(r));
+    writes.push(tx.objectStore('sessions').put(s));
+    await settle(tx, writes);
+    return s;
+  } catch (e) {
+    // what was committed goes (deletes need no quota: this works on a full disk); if even this
+    // fails, the row stays 'importing', unseen, and the next start deletes it
+    await deleteSession(db, id, { evenIfRecording: true }).catch(() => undefined);
+    throw e;
+  } finally {
+    release();
+  }
+}
+
+/** One transaction putting `values` into `store`; throws its error (QuotaExceededError at the commit). */
+async function putAll(db: LabDatabase, store: 'chunks', values: ChunkRecord[]): Promise<void>;
+async function putAll(db: LabDatabase, store: 'streams', values: StreamChunkRecord[]): Promise<void>;
+async function putAll(db: LabDatabase, store: 'chunks' | 'streams', values: (ChunkRecord | StreamChunkRecord)[]): Promise<void> {
+  const tx = db.transaction(store, 'readwrite', { durability: 'relaxed' });
+  const writes: Promise<unknown>[] = [];
+  try {
+    for (const v of values) writes.push(tx.store.put(v as ChunkRecord & StreamChunkRecord));
+  } catch (e) {
+    abandonWrites(tx, writes);
+    throw e;
+  }
+  await settle(tx, writes);
+}
+
+/** Await the writes and the commit; on any failure undo the transaction and throw that first error. */
+async function settle(tx: { abort(): void; done: Promise<void> }, writes: Promise<unknown>[]): Promise<void> {
+  try {
+    await Promise.all([...writes, tx.done]);
+  } catch (e) {
+    abandonWrites(tx, writes);
+    throw e;
+  }
+}
+
+function abandonWrites(tx: { abort(): void; done: Promise<void> }, writes: Promise<unknown>[]): void {
+  try {
+    tx.abort();
+  } catch {
+    /* already aborted or finished */
+  }
+  tx.done.catch(() => undefined);
+  // the requests already made now reject with AbortError: the first error is the one to report
+  for (const w of writes) w.catch(() => undefined);
+}
+
+/** Hold the import's lock until `release` (no-op where Web Locks are missing: Node, old engines). */
+function holdLock(id: string): () => void {
+  const locks = (globalThis as { navigator?: { locks?: LockManager } }).navigator?.locks;
+  if (!locks) return () => undefined;
+  let release: () => void = () => undefined;
+  const held = new Promise<void>((resolve) => (release = resolve));
+  void locks.request(LOCK_PREFIX + id, () => held).catch(() => undefined);
+  return () => release();
+}
