@@ -1,7 +1,7 @@
 import type { AllanCurve } from './allan-deviation.ts';
 import { chiSquaredQuantile } from './chi-squared.ts';
 import { greenhallEdf } from './edf.ts';
-import { identifyNoiseTypeFromPhase } from './noise-type.ts';
+import { ACF_SCRATCH_LENGTH, identifyNoiseTypeFromPhase } from './noise-type.ts';
 import { phaseFromRate } from './allan-deviation.ts';
 import type { AllanEstimator } from './tau-grid.ts';
 
@@ -64,10 +64,11 @@ export function allanConfidence(
   const x = phase && phase.length >= n + 1 ? phase : phaseFromRate(y, 1, new Float64Array(n + 1));
   const out: AllanConfidence = { adevLow: [], adevHigh: [], edf: [], alpha: [], method: [], reliable: [] };
   let previousAlpha: number | undefined;
+  const averages = new Float64Array(Math.min(ACF_SCRATCH_LENGTH, n)); // one scratch for every τ
   for (let k = 0; k < curve.m.length; k++) {
     const m = curve.m[k];
     const dev = curve.adev[k];
-    const noise = dev > 0 ? identifyNoiseTypeFromPhase(x, n, m, previousAlpha) : null;
+    const noise = dev > 0 ? identifyNoiseTypeFromPhase(x, n, m, previousAlpha, averages) : null;
     const alpha = noise?.alpha ?? null;
     if (alpha !== null) previousAlpha = alpha;
     const edf = alpha === null ? null : greenhallEdf(alpha, 2, m, n + 1, estimator === 'overlapping');

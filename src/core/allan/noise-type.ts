@@ -19,6 +19,9 @@ const MIN_ACF_POINTS = 30; // Riley & Greenhall 2004: "N ≥ 30" for the lag-1 A
  */
 const MAX_ACF_POINTS = 1 << 16;
 
+/** Length of a scratch array for identifyNoiseTypeFromPhase (the most averages the ACF uses). */
+export const ACF_SCRATCH_LENGTH = MAX_ACF_POINTS;
+
 export interface NoiseType {
   /** Integer power-law exponent α, clamped to [-2, 2] (the range the Allan variance converges for). */
   alpha: number;
@@ -82,9 +85,11 @@ export function identifyNoiseType(y: ArrayLike<number>, m: number, previousAlpha
  * The same from the phase x of phaseFromRate (nRate + 1 points): block averages are phase
  * differences, (x[(k+1)m] − x[km]) / (m·τ0) minus the mean — O(N/m) instead of O(N) per τ.
  */
-export function identifyNoiseTypeFromPhase(x: Float64Array, nRate: number, m: number, previousAlpha?: number): NoiseType | null {
+export function identifyNoiseTypeFromPhase(x: Float64Array, nRate: number, m: number, previousAlpha?: number, scratch?: Float64Array): NoiseType | null {
   const L = Math.min(MAX_ACF_POINTS, Math.floor(nRate / m));
-  const z = new Float64Array(L);
+  // `scratch` (≥ ACF_SCRATCH_LENGTH) holds the averages instead of a new array per τ (issue 18:
+  // 20 τ × six axes of up to 512 kB each for 8 hours); they are all written before they are read
+  const z = scratch && scratch.length >= L ? scratch.subarray(0, L) : new Float64Array(L);
   for (let k = 0; k < L; k++) z[k] = (x[(k + 1) * m] - x[k * m]) / m; // τ0 scale: irrelevant to the ACF
   return noiseTypeOfAverages(z, previousAlpha);
 }
