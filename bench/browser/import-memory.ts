@@ -4,8 +4,13 @@
  * resident set of every process of the browser (the tab's renderer and the workers it runs in it),
  * summed from /proc every 200 ms, peak minus the figure just before the file is chosen; and the
  * page's JSHeapUsedSize (CDP Performance.getMetrics; the main thread only, not the workers).
+ * The profile is a real one on disk (a persistent context in a temporary directory): Playwright's
+ * default context is off the record, where Chromium keeps IndexedDB in the browser process's
+ * memory, so the saved session itself (≈ 83 MB of chunks → +140 MB anonymous RSS of the browser
+ * process, measured) counted as import memory; a phone writes it to disk.
  */
-import { createWriteStream, existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
+import { createWriteStream, existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, statSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { once } from 'node:events';
 import { chromium, devices } from 'playwright-core';
@@ -71,13 +76,15 @@ export interface ImportMemoryFigures {
 
 export async function importMemoryBench(url: string): Promise<ImportMemoryFigures> {
   const file = await ensureImportCsv();
-  const browser = await chromium.launch({
+  const profileDir = mkdtempSync(join(tmpdir(), 'import-memory-'));
+  const context = await chromium.launchPersistentContext(profileDir, {
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking'],
+    ...devices['Pixel 7'],
+    serviceWorkers: 'block',
   });
   try {
-    const context = await browser.newContext({ ...devices['Pixel 7'], serviceWorkers: 'block' });
-    const page = await context.newPage();
+    const page = context.pages()[0] ?? (await context.newPage());
     const cdp = await context.newCDPSession(page);
     await cdp.send('Performance.enable');
     await page.goto(`${url}#/sessions`);
@@ -114,6 +121,7 @@ export async function importMemoryBench(url: string): Promise<ImportMemoryFigure
       pageHeapPeakGrowthMb: (heapPeak - heap0) / 2 ** 20,
     };
   } finally {
-    await browser.close();
+    await context.close();
+    rmSync(profileDir, { recursive: true, force: true });
   }
 }
