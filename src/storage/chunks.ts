@@ -20,11 +20,15 @@ const MAX_OFFSET_ERROR_OF_INTERVAL = 5e-6;
  * within MAX_OFFSET_ERROR_OF_INTERVAL of the shortest interval, else as Float64.
  */
 export function timeOffsets(timeS: ArrayLike<number>, start: number, end: number): Float32Array | Float64Array {
+  return timeOffsetsInto(timeS, start, end, new Float64Array(end - start), new Float32Array(end - start));
+}
+
+/** timeOffsets written into `exact` and `narrow` (both end − start long); returns one of them. */
+function timeOffsetsInto(timeS: ArrayLike<number>, start: number, end: number, exact: Float64Array, narrow: Float32Array): Float32Array | Float64Array {
   const n = end - start;
   const t0S = timeS[start];
-  const exact = new Float64Array(n);
   for (let i = 0; i < n; i++) exact[i] = timeS[start + i] - t0S;
-  const narrow = Float32Array.from(exact);
+  narrow.set(exact);
   let minIntervalS = Infinity;
   let maxErrorS = 0;
   for (let i = 0; i < n; i++) {
@@ -80,6 +84,38 @@ export function* recordingChunks(sessionId: string, rec: Recording): Generator<C
   for (let i = 1; i <= t.length; i++) {
     if (i === t.length || t[i] - t[start] >= CHUNK_SPAN_S) {
       yield packChunk(sessionId, seq++, t, channels, start, i);
+      start = i;
+    }
+  }
+}
+
+/**
+ * The chunks of recordingChunks, each only valid until the next is asked for: the typed arrays are
+ * reused for every chunk of the same length (IndexedDB's put clones a value when it is called). An
+ * 8-h import otherwise leaves ~100 MB of one-use arrays for the collector while it is saved
+ * (issue 18).
+ */
+export function* reusedRecordingChunks(sessionId: string, rec: Recording): Generator<ChunkRecord> {
+  const t = rec.timeS;
+  const channels: Column[] = [...rec.accMps2, ...rec.gyroDps];
+  const scratch = new Map<number, { exact: Float64Array; narrow: Float32Array; values: Float32Array }>();
+  let seq = 0;
+  let start = 0;
+  for (let i = 1; i <= t.length; i++) {
+    if (i === t.length || t[i] - t[start] >= CHUNK_SPAN_S) {
+      const n = i - start;
+      let a = scratch.get(n);
+      if (!a) {
+        if (scratch.size > 8) scratch.clear(); // a few lengths recur (a steady rate); the others are one-offs
+        a = { exact: new Float64Array(n), narrow: new Float32Array(n), values: new Float32Array(6 * n) };
+        scratch.set(n, a);
+      }
+      for (let c = 0; c < 6; c++) {
+        const col = channels[c];
+        const off = c * n;
+        for (let k = 0; k < n; k++) a.values[off + k] = col[start + k];
+      }
+      yield { sessionId, seq: seq++, t0S: t[start], dtS: timeOffsetsInto(t, start, i, a.exact, a.narrow), values: a.values };
       start = i;
     }
   }

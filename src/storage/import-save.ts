@@ -1,9 +1,9 @@
 import type { Recording } from '../core/recording/recording.ts';
-import { chunkStream, recordingChunks } from './chunks.ts';
+import { chunkStream, reusedRecordingChunks } from './chunks.ts';
 import type { LabDatabase } from './db.ts';
 import { SessionGoneError } from './errors.ts';
 import { SessionOverviewBuilder } from './overview-store.ts';
-import type { ChunkRecord, SessionRecord, StreamChunkRecord } from './schema.ts';
+import type { SessionRecord, StreamChunkRecord } from './schema.ts';
 import { deleteSession, type NewSession } from './session-store.ts';
 import { abandon, addChunkTotals, emptySession, newSessionId } from './session-totals.ts';
 
@@ -47,34 +47,42 @@ export async function saveRecordingAsSession(
   try {
     // the plot's pyramid, built once here as the chunks go by (overview-store.ts)
     const overview = new SessionOverviewBuilder();
-    let batch: ChunkRecord[] = [];
-    for (const c of recordingChunks(id, rec)) {
+    let tx: ReturnType<typeof chunkTx> | null = null;
+    let writes: Promise<unknown>[] = [];
+    // each chunk put as it is made: put clones it at once, so its arrays are reused for the next
+    for (const c of reusedRecordingChunks(id, rec)) {
       addChunkTotals(s, c);
       overview.add(c);
-      batch.push(c);
-      if (batch.length === perTx) {
-        await putAll(db, 'chunks', batch);
-        batch = []; // each batch's chunks can go once committed (put cloned them)
+      tx ??= chunkTx(db);
+      try {
+        writes.push(tx.store.put(c));
+      } catch (e) {
+        abandonWrites(tx, writes);
+        throw e;
+      }
+      if (writes.length === perTx) {
+        await settle(tx, writes);
+        tx = null;
+        writes = [];
       }
     }
-    if (batch.length) await putAll(db, 'chunks', batch);
-    batch = [];
+    if (tx) await settle(tx, writes);
     if (rec.native) {
       const streams = [...chunkStream(id, 'acc', rec.native.acc), ...chunkStream(id, 'gyro', rec.native.gyro)];
       for (const c of streams) s.bytes += c.dtS.byteLength + c.values.byteLength;
       for (let i = 0; i < streams.length; i += perTx) await putAll(db, 'streams', streams.slice(i, i + perTx));
     }
     s.status = 'complete';
-    const tx = db.transaction(['sessions', 'overviews'], 'readwrite', { durability: 'strict' });
-    const row = await tx.objectStore('sessions').get(id);
+    const last = db.transaction(['sessions', 'overviews'], 'readwrite', { durability: 'strict' });
+    const row = await last.objectStore('sessions').get(id);
     if (row?.status !== 'importing') {
       // another tab's start took it for abandoned and deleted it: its chunks may be gone too
-      abandon(tx);
+      abandon(last);
       throw new SessionGoneError(id);
     }
-    const writes: Promise<unknown>[] = overview.records(id).map((r) => tx.objectStore('overviews').put(r));
-    writes.push(tx.objectStore('sessions').put(s));
-    await settle(tx, writes);
+    const finals: Promise<unknown>[] = overview.records(id).map((r) => last.objectStore('overviews').put(r));
+    finals.push(last.objectStore('sessions').put(s));
+    await settle(last, finals);
     return s;
   } catch (e) {
     // what was committed goes (deletes need no quota: this works on a full disk); if even this
@@ -86,14 +94,14 @@ export async function saveRecordingAsSession(
   }
 }
 
+const chunkTx = (db: LabDatabase) => db.transaction('chunks', 'readwrite', { durability: 'relaxed' });
+
 /** One transaction putting `values` into `store`; throws its error (QuotaExceededError at the commit). */
-async function putAll(db: LabDatabase, store: 'chunks', values: ChunkRecord[]): Promise<void>;
-async function putAll(db: LabDatabase, store: 'streams', values: StreamChunkRecord[]): Promise<void>;
-async function putAll(db: LabDatabase, store: 'chunks' | 'streams', values: (ChunkRecord | StreamChunkRecord)[]): Promise<void> {
+async function putAll(db: LabDatabase, store: 'streams', values: StreamChunkRecord[]): Promise<void> {
   const tx = db.transaction(store, 'readwrite', { durability: 'relaxed' });
   const writes: Promise<unknown>[] = [];
   try {
-    for (const v of values) writes.push(tx.store.put(v as ChunkRecord & StreamChunkRecord));
+    for (const v of values) writes.push(tx.store.put(v));
   } catch (e) {
     abandonWrites(tx, writes);
     throw e;

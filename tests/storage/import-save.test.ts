@@ -2,6 +2,7 @@ import 'fake-indexeddb/auto';
 import { describe, expect, it } from 'vitest';
 import { openLabDb, type LabDatabase } from '../../src/storage/db.ts';
 import { storageProblem } from '../../src/storage/errors.ts';
+import { chunkRecording } from '../../src/storage/chunks.ts';
 import { deleteSession, listSessions, readRecording, recoverInterrupted, saveRecordingAsSession } from '../../src/storage/session-store.ts';
 import type { Recording } from '../../src/core/recording/recording.ts';
 import { fullDisk } from './full-disk.ts';
@@ -67,6 +68,8 @@ describe('an import saved in bounded transactions', () => {
     expect(a.status).toBe('complete');
     expect({ ...a, id: '', createdEpochMs: 0, updatedEpochMs: 0 }).toEqual({ ...b, id: '', createdEpochMs: 0, updatedEpochMs: 0 });
     expect(a.chunkCount).toBe(25);
+    // the saver reuses its chunk arrays (chunks.ts reusedRecordingChunks): what is stored is still each chunk as packed on its own
+    expect(await db.getAll('chunks', IDBKeyRange.bound([a.id, 0], [a.id, Infinity]))).toEqual(chunkRecording(a.id, rec));
     expect(a.sampleCount).toBe(1500);
     const ra = await readRecording(db, a.id);
     const rb = await readRecording(db, b.id);
