@@ -143,7 +143,7 @@ export class FrameClock {
    * push(timeS[i]) for i in [start, end), in one loop (the analyses' batch: 2.9 M stamps for
    * 8 hours at 100 Hz, issue 18). With `slots`, slot of sample i goes to slots[i − start], moves
    * of late samples applied. Also returns the time and the slots spanned by the intervals that
-   * are no gap (timing.ts). The usual sample (one slot on, no hole pending, no gap) is done
+   * are no gap (timing.ts). The usual sample (one slot on, no gap) is done
    * with the state in locals and the same arithmetic in the same order as push; anything else
    * goes through push itself, so counts and slots are bit-identical to pushing one by one.
    */
@@ -163,8 +163,10 @@ export class FrameClock {
     let fast = 0; // samples since the state was last written back
     for (let i = start; i < end; i++) {
       const tS = timeS[i];
-      if (pushed > 0 && this.holes.length === 0 && tS - lastT <= gapS && Math.round((tS - expectS) / T) === 1) {
-        // push's path for step = 1: the next slot, nothing late, no hole
+      if (pushed > 0 && tS - lastT <= gapS && Math.round((tS - expectS) / T) === 1) {
+        // push's path for step = 1: the next slot, nothing late, no new hole. Holes still open
+        // stay in the list: push forgets the old ones (forgetOldHoles) before it uses the list,
+        // and forgetting later forgets the same holes with the same longest one
         lastT = tS;
         slot += 1;
         expectS += T; // step · T with step = 1
