@@ -50,10 +50,15 @@ export async function plotChannels(
       height: 300,
       title: { text: p.title, font: { size: 14 } },
       legend: { orientation: 'h' as const, x: 1, xanchor: 'right' as const, y: 1.12 },
-      xaxis: { title: { text: labels.timeAxis } },
-      yaxis: { automargin: true },
+      // Tick labels as drawn, within baseLayout's fixed 56 px left margin (room for '−0.0005'):
+      // automargin and the overflow check measure every label's box (forced layouts) and may
+      // draw the plot twice, a third of newPlot's time on a throttled phone (issue 18, CPU profile)
+      xaxis: { title: { text: labels.timeAxis }, ticklabeloverflow: 'allow' as const },
+      yaxis: { ticklabeloverflow: 'allow' as const },
     };
+    const startMs = performance.now();
     await Plotly.newPlot(div, traces(env) as never, layout as never, baseConfig as never);
+    performance.measure(`newPlot ${p.testid}`, { start: startMs }); // user timing, read by the bench (app-open.ts)
     if (!refine) continue;
     const gd = div as unknown as { on(ev: string, fn: (e: Record<string, unknown>) => void): void };
     gd.on('plotly_relayout', async (ev) => {
