@@ -81,8 +81,14 @@ export async function storeLongSession(page: Page, hours: number, rateHz: number
   }, [hours, rateHz] as const);
 }
 
-/** Navigation to the session screen → both plots drawn, timed in the page (no polling from outside). */
-async function openPlotSeconds(page: Page, id: string): Promise<number> {
+/** Where an open's time went: ms after the navigation at which each step ended (the app's user-timing marks). */
+export type OpenSteps = Record<string, number>;
+
+/**
+ * Navigation to the session screen → both plots drawn, timed in the page (no polling from
+ * outside), with the steps the session screen marks (session-detail.ts, channel-plot.ts).
+ */
+async function openPlot(page: Page, id: string): Promise<{ s: number; steps: OpenSteps }> {
   return page.evaluate(async (id) => {
     const t0 = performance.now();
     const ready = new Promise<void>((ok) => {
@@ -97,7 +103,15 @@ async function openPlotSeconds(page: Page, id: string): Promise<number> {
     });
     location.hash = `#/session/${id}`;
     await ready;
-    return (performance.now() - t0) / 1000;
+    const s = (performance.now() - t0) / 1000;
+    const steps: Record<string, number> = {};
+    for (const m of performance.getEntriesByType('mark')) if (m.startTime >= t0 && m.name.startsWith('session-open:')) steps[m.name.slice(13)] = Math.round(m.startTime - t0);
+    for (const m of performance.getEntriesByType('measure')) {
+      if (m.startTime < t0 || !m.name.startsWith('newPlot ')) continue;
+      steps[`${m.name.slice(8)} from`] = Math.round(m.startTime - t0);
+      steps[`${m.name.slice(8)} drawn`] = Math.round(m.startTime + m.duration - t0);
+    }
+    return { s, steps };
   }, id);
 }
 
@@ -105,15 +119,23 @@ export interface OpenFigures {
   firstOpenS: number;
   openS: number;
   openThrottledS: number;
+  /** The steps of the median open, at 1× and at 4×. */
+  steps: OpenSteps;
+  throttledSteps: OpenSteps;
 }
 
-export async function sessionOpenBench(url: string, hours = 8, rateHz = 100): Promise<OpenFigures> {
+/**
+ * `installed`: the service worker allowed and its precache filled before the timed opens, so the
+ * chunks come from Cache Storage as on a student's phone once the app is installed (Chromium
+ * also keeps V8's compiled code for scripts a service worker cached at install).
+ */
+export async function sessionOpenBench(url: string, hours = 8, rateHz = 100, { installed = false } = {}): Promise<OpenFigures> {
   const browser = await chromium.launch({
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking'],
   });
   try {
-    const context = await browser.newContext({ ...devices['Pixel 7'], serviceWorkers: 'block' });
+    const context = await browser.newContext({ ...devices['Pixel 7'], serviceWorkers: installed ? 'allow' : 'block' });
     // tsx (esbuild keepNames) wraps named functions in __name(); the evaluated code needs it in the page
     await context.addInitScript('globalThis.__name = (f) => f;');
     const page = await context.newPage();
@@ -121,27 +143,31 @@ export async function sessionOpenBench(url: string, hours = 8, rateHz = 100): Pr
     await page.waitForSelector('[data-testid="tab-sessions"], nav');
     const id = await storeLongSession(page, hours, rateHz);
     // first open: no pyramid yet (a recorder's session), built and saved on the way
-    const firstOpenS = await openPlotSeconds(page, id);
+    const firstOpenS = (await openPlot(page, id)).s;
+    // the worker installed and active (its install event filled the precache), the page controlled by it
+    if (installed) await page.evaluate(() => navigator.serviceWorker.ready.then(() => undefined));
     // a fresh document each time (no chunk, Plotly or screen loaded yet): the stored level only; median of 3
     // (the VM is shared: single runs swing by 2× and more)
     const cdp = await context.newCDPSession(page);
     const opens = async (rate: number) => {
-      const runs: number[] = [];
+      const runs: { s: number; steps: OpenSteps }[] = [];
       for (let i = 0; i < 3; i++) {
         // about:blank first: a goto that changes only the hash is a same-document navigation, which
         // kept the last open's Plotly, chunks and screen loaded (the "fresh" pages were warm)
         await page.goto('about:blank');
         await page.goto(`${url}#/sessions`);
         await page.waitForSelector('nav');
+        if (installed && !(await page.evaluate(() => !!navigator.serviceWorker.controller))) throw new Error('bench: the page is not controlled by the service worker');
         await cdp.send('Emulation.setCPUThrottlingRate', { rate });
-        runs.push(await openPlotSeconds(page, id));
+        runs.push(await openPlot(page, id));
         await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
       }
-      return runs.sort((a, b) => a - b)[1];
+      return runs.sort((a, b) => a.s - b.s)[1];
     };
-    const openS = await opens(1);
-    const openThrottledS = await opens(4);
-    return { firstOpenS, openS, openThrottledS };
+    const one = await opens(1);
+    const four = await opens(4);
+    console.log(`session open, ms after the navigation (median run): 1× ${JSON.stringify(one.steps)}; 4× ${JSON.stringify(four.steps)}`);
+    return { firstOpenS, openS: one.s, openThrottledS: four.s, steps: one.steps, throttledSteps: four.steps };
   } finally {
     await browser.close();
   }

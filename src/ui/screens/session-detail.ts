@@ -20,7 +20,7 @@ const PLOT_MARGINS_PX = 68;
 
 /**
  * One min/max bucket per CSS pixel of the plot area: two points a pixel, all a line can show
- * (issue 18; more points only cost Plotly time: 800 buckets drew 1600 points a trace into ~340 px
+ * (issue 18; more points only cost Plotly time: 800 buckets drew 1600 points a trace into ~320 px
  * on a phone). PLOT_BUCKETS when the element has no width yet.
  */
 function plotBuckets(el: HTMLElement): number {
@@ -39,8 +39,11 @@ export const sessionDetailScreen: Screen = (root, ctx, params) => {
 
   // asked at once, beside the session's row and Plotly's download: the picker starts on raw data
   const buckets = plotBuckets(plot);
+  // user-timing marks of the open's steps, read by the bench (bench/browser/app-open.ts) to say where the time goes
+  performance.mark('session-open:mount');
   let early: ReturnType<typeof ctx.worker.overview> | null = ctx.worker.overview(id, { buckets });
-  void loadPlotly();
+  void early.then(() => performance.mark('session-open:overview'));
+  void loadPlotly().then(() => performance.mark('session-open:plotly'));
   void (async () => {
     const s = await getSession(ctx.db, id);
     if (!s) {
