@@ -137,12 +137,12 @@ export const sessionsApi = {
     });
   },
 
-  /** Import step 2: store the prepared recording as a new session, in one transaction. */
+  /** Import step 2: store the prepared recording as a new session, in bounded transactions, shown only once complete (storage/import-save.ts). */
   commitImport(importId: number, kind: ExperimentKind, nowEpochMs: number): Promise<WorkerResult<ImportOutcome>> {
     return guarded(undefined, async () => {
       const pending = pendingImports.get(importId);
       if (!pending) throw new DataError({ text: T('importNotPending') });
-      const summary = pending.summary; // read at full precision, before the channels were narrowed (import-read.ts)
+      const summary = pending.summary; // of the Float32 values being stored (import-read.ts)
       const session = await saveRecordingAsSession(await labDb(), pending.rec, {
         name: pending.rec.meta.name || pending.fileName.replace(/\.[^.]+$/, ''),
         kind,
