@@ -63,6 +63,17 @@ export class GrowableColumns {
     return this.length++;
   }
 
+  /**
+   * Appends `rows` rows given as columns (`src[c]` holds column c), growing like nextRow does
+   * (doubling: no copy per call). A Float32 column rounds them as its element writes do.
+   */
+  appendRows(src: readonly Float64Array[], rows: number): void {
+    const end = this.length + rows;
+    if (end > this.cols[0].length) this.reserve(Math.max(end, 2 * this.cols[0].length));
+    for (let c = 0; c < this.width; c++) this.cols[c].set(src[c].subarray(0, rows), this.length);
+    this.length = end;
+  }
+
   /** Room for `rows` rows (a reader that knows the input size skips the doublings). */
   reserve(rows: number): void {
     if (rows <= this.cols[0].length) return;

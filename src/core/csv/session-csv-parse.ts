@@ -3,6 +3,7 @@ import { DataError, isDataError } from '../errors.ts';
 import { MAX_EXACT, POW10 } from './fast-number.ts';
 import type { Gap, GapReason, Recording, RecordingMeta, Step } from '../recording/recording.ts';
 import { GrowableColumns } from './growable.ts';
+import { loadChunk, SCAN_CAP, scanRows } from './row-scanner.ts';
 import { CSV_HEADER, META_KEYS } from './session-csv-format.ts';
 import type { CoreText } from '../text.ts';
 import { CSV_TEXTS as T } from './texts.ts';
@@ -56,6 +57,9 @@ export class SessionCsvParser {
   private lastT = -Infinity;
   private currentStep: Step | null = null;
   private expectedBytes = 0;
+  /** The WebAssembly row scanner is used until it turns out to be unavailable. */
+  private useScanner = true;
+  private scanned = 0;
   private bytesSeen = 0;
 
   constructor(fileName?: string, opts: SessionCsvParserOptions = {}) {
@@ -96,7 +100,15 @@ export class SessionCsvParser {
       this.lineBytes(line, 0, line.length);
       start = nl + 1;
     }
+    let loaded: boolean | null = null; // the chunk handed to the row scanner (once, when first needed)
+    let skip = 0;
     for (;;) {
+      if (this.header && skip === 0 && this.useScanner) {
+        loaded ??= loadChunk(b);
+        if (!loaded) this.useScanner = false;
+        else if (this.scannedRows(start)) start = this.scanned;
+        else skip = 64; // a stretch the scanner does not take (labels): the next lines in JS
+      } else if (skip > 0) skip--;
       const nl = b.indexOf(10, start);
       if (nl < 0) break;
       this.checkLength(nl - start);
@@ -130,6 +142,31 @@ export class SessionCsvParser {
       gaps: this.gaps,
       meta: this.meta,
     };
+  }
+
+  /**
+   * The plain rows from byte `start` of the loaded chunk through the WebAssembly scanner
+   * (row-scanner.ts), appended as the byte path would append them; false when it took none.
+   * `this.scanned` is then the first byte it did not take.
+   */
+  private scannedRows(start: number): boolean {
+    let taken = 0;
+    let at = start;
+    for (;;) {
+      const r = scanRows(at, this.hasStep, this.lastT, MAX_LINE_CHARS);
+      if (r.rows === 0) break;
+      // an empty step cell ends a step in progress, as fastDataLine's stepCell('') does
+      if (this.currentStep) this.closeStep();
+      this.labelBytes = null;
+      this.data.appendRows(r.columns, r.rows);
+      this.lineNo += r.rows;
+      this.lastT = r.lastT;
+      taken += r.rows;
+      at = r.next;
+      if (r.rows < SCAN_CAP) break;
+    }
+    this.scanned = at;
+    return taken > 0;
   }
 
   /** The carried pieces as one line (emptied). */
