@@ -16,14 +16,6 @@ export const FIELDS = {
   ],
 } as const;
 
-/** A number typed with ',' or '.' as the decimal mark and an optional sign; null if not a number. */
-export function parseSigned(text: string): number | null {
-  const s = text.trim().replace(/−/g, '-').replace(',', '.');
-  if (!s) return null;
-  const v = Number(s);
-  return Number.isFinite(v) ? v : null;
-}
-
 /**
  * The values typed in a prediction form's fields (in each field's unit), empty fields left out;
  * null when a field holds a problem (the field itself says what and where). Used by the report's

@@ -16,7 +16,6 @@ import type { WorkerResult } from '../../../src/worker/result.ts';
 import { setLanguage } from '../../../src/ui/i18n/i18n.ts';
 import { buildReportModel, driftStudent, fileStem, sessionRows, withSd, type LabReportModel, type LabResult } from '../../../src/ui/report/report-model.ts';
 import { signedVerdict } from '../../../src/ui/report/prediction-compare.ts';
-import { parseSigned } from '../../../src/ui/report/predict-form.ts';
 import { zipReport } from '../../../src/ui/report/report-zip.ts';
 
 const noProgress = () => undefined;
@@ -167,15 +166,11 @@ describe('session metadata rows', () => {
 });
 
 describe('helpers', () => {
-  it('signedVerdict: sign and ratio; parseSigned accepts −, comma and plus', () => {
+  it('signedVerdict: sign and ratio', () => {
     expect(signedVerdict(100, 250)).toBe('sign right; 2.50× your value');
     expect(signedVerdict(-100, 50)).toBe('sign wrong; 0.50× your value');
     expect(signedVerdict(0, 5)).toBe('sign wrong');
     expect(signedVerdict(3, NaN)).toBe('—');
-    expect(parseSigned('−12,5')).toBe(-12.5);
-    expect(parseSigned('+3')).toBe(3);
-    expect(parseSigned('')).toBeNull();
-    expect(parseSigned('abc')).toBeNull();
     expect(withSd(0.126134, 0.00041)).toBe('0.12613 ± 0.00041');
     expect(withSd(135.53, 14.2)).toBe('136 ± 14');
     expect(withSd(2.5, 0)).toBe('2.500');
