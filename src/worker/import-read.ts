@@ -1,4 +1,4 @@
-import { createFolderImporter, createImporter, describeImport, folderEntryPath, type ImportDescription } from '../core/import/import.ts';
+import { createFolderImporter, createImporter, describeImport, folderEntryPath, type ImportDescription, type Importer } from '../core/import/import.ts';
 import type { Recording } from '../core/recording/recording.ts';
 import { summarizeRecording, type RecordingSummary } from '../core/recording/summary.ts';
 
@@ -78,11 +78,53 @@ async function readFolder(req: ImportRequest, name: string, onProgress: (f: numb
 async function readFile(file: File, onProgress: (f: number) => void, between: () => Promise<void>): Promise<Recording> {
   const importer = createImporter(file.name, { totalBytes: file.size, channels: 'float32' });
   for (let at = 0; at < file.size; at += SLICE_BYTES) {
+    // after the first slice the format is known; the app's CSV parser copies what it keeps
+    const reader = at > 0 && importer.format === 'inertial-lab-csv' ? byobReader(file.slice(at)) : null;
+    if (reader) {
+      await readReusing(reader, importer, at, file.size, onProgress, between);
+      break;
+    }
     importer.push(new Uint8Array(await file.slice(at, at + SLICE_BYTES).arrayBuffer()));
     onProgress((0.95 * Math.min(file.size, at + SLICE_BYTES)) / file.size);
     await between();
   }
   return importer.finish();
+}
+
+function byobReader(blob: Blob): ReadableStreamBYOBReader | null {
+  try {
+    return blob.stream().getReader({ mode: 'byob' });
+  } catch {
+    return null; // not a byte stream here: slices as before
+  }
+}
+
+/**
+ * The rest of the file read into one 1 MiB buffer, reused for every read (a BYOB reader hands
+ * the same memory back): an 8-h CSV was 366 one-use 1 MiB slices for the collector (issue 18).
+ * Progress and `between` once per MiB, as with slices.
+ */
+async function readReusing(reader: ReadableStreamBYOBReader, importer: Importer, at: number, size: number, onProgress: (f: number) => void, between: () => Promise<void>): Promise<void> {
+  let buf = new ArrayBuffer(SLICE_BYTES);
+  let sinceYield = 0;
+  try {
+    for (;;) {
+      const { value, done } = await reader.read(new Uint8Array(buf));
+      if (!value) break;
+      buf = value.buffer; // the same memory, moved to a new ArrayBuffer object by the read
+      if (value.length) importer.push(value);
+      if (done) break;
+      at += value.length;
+      sinceYield += value.length;
+      if (sinceYield >= SLICE_BYTES) {
+        sinceYield = 0;
+        onProgress((0.95 * at) / size);
+        await between();
+      }
+    }
+  } finally {
+    reader.releaseLock();
+  }
 }
 
 /** The buffers of a recording's columns, each once (for postMessage's transfer list). */
