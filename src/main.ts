@@ -6,7 +6,8 @@ import { recoverInterrupted } from './storage/session-store.ts';
 import { detectPlatform } from './sensors/platform.ts';
 import type { WorkerApi } from './worker/api.ts';
 import type { AppContext } from './ui/context.ts';
-import { mountShell, type Shell } from './ui/shell.ts';
+import { mountShell, ROUTES, type Shell } from './ui/shell.ts';
+import { matchRoute } from './ui/router.ts';
 import { activateWaiting, createUpdateOffer } from './ui/update-offer.ts';
 import { heldRecordingIds } from './ui/recording/session-locks.ts';
 import { h } from './ui/dom.ts';
@@ -20,12 +21,15 @@ import { errorWords } from './storage/errors.ts';
 async function boot(): Promise<void> {
   const app = document.getElementById('app')!;
   whenUpgradeBlocked(() => (app.textContent = tShell('upgradeBlocked')));
+  // While the database opens (0.6 s cold on the VM after a big write, issue 18): the first
+  // screen's chunk loads (for a session, Plotly too: shell.ts) and the worker compiles
+  void matchRoute(ROUTES, location.hash)?.route.screen().catch(() => undefined);
+  const worker = wrap<WorkerApi>(new Worker(new URL('./worker/worker.ts', import.meta.url), { type: 'module' }));
   const db = await labDb();
   const held = await heldRecordingIds().catch(() => new Set<string>());
   // Nothing here may stop the start on a failed write (issue 17, a full disk): the student must
   // get to the sessions to export and delete. A session recovery cannot mark stays as it is.
   const { recovered, notClosed } = await recoverInterrupted(db, (id) => held.has(id), Date.now());
-  const worker = wrap<WorkerApi>(new Worker(new URL('./worker/worker.ts', import.meta.url), { type: 'module' }));
   let jobs = 0;
   let toastTimer = 0;
   const ctx: AppContext = {
