@@ -1,5 +1,5 @@
 import type { AllanEstimator } from './tau-grid.ts';
-import { wasmOverlappingSums } from './wasm-kernel.ts';
+import { wasmOverlappingSums, wasmPhase } from './wasm-kernel.ts';
 
 /**
  * Allan deviation of a rate series (NIST SP 1065 §5.2.2–5.2.4, IEEE Std 952-1997 Annex C).
@@ -26,6 +26,7 @@ export interface AllanCurve {
 export function phaseFromRate(y: ArrayLike<number>, tau0S: number, out: Float64Array): Float64Array {
   const n = y.length;
   if (out.length < n + 1) throw new Error(`phaseFromRate: out needs ${n + 1} values, has ${out.length}`);
+  if (wasmPhase(y, tau0S, out)) return out; // the same loops in WebAssembly (wasm-kernel.ts)
   // One loop body per array type: V8 then compiles each monomorphic (the generic ArrayLike loop
   // was ~3× slower on the Float32 columns that recordings have).
   if (y instanceof Float32Array) cumulate32(y, tau0S, out);

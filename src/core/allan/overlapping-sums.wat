@@ -4,8 +4,8 @@
 ;; s0..s3 are here two f64x2 lanes pairs (s0,s1) and (s2,s3); terms i ≡ j (mod 4) go to lane j
 ;; within each 8192-sample block; the tail of a range goes into s0; a block's sum is
 ;; (s0 + s1) + (s2 + s3). No fused multiply-add (plain f64x2.mul then f64x2.add), as in JS.
-;; Memory: x = phase f64[nPhase], ms = i32[count], out = f64[count], byte offsets given by the
-;; caller (wasm-kernel.ts). Compiled by scripts/build-wasm.mjs into overlapping-sums-wasm.ts.
+;; Memory: x = phase f64[nPhase], y = the rate (for the phase), ms = i32[count], out = f64[count],
+;; byte offsets given by the caller (wasm-kernel.ts). Compiled by scripts/build-wasm.mjs into overlapping-sums-wasm.ts.
 (module
   (import "env" "progress" (func $progress (param f64)))
   (memory (export "memory") 1)
@@ -130,4 +130,62 @@
         (local.set $c (i32.add (local.get $c) (i32.const 8192)))
         (local.set $b (i32.add (local.get $b) (i32.const 1)))
         (br $blocks))))
+
+;; phaseFromRate (allan-deviation.ts, cumulate32/cumulate64) for y at `y` into x, one function
+;; per element type (a Float32 sample promoted to f64 exactly): the mean in one sequential sum, a
+;; constant signal's mean its value (σ = 0 exactly), then x[0] = 0, x[k+1] = x[k] + (y[k] − mean)·τ0;
+;; the same operations in the same order as the JS loops, so the same bits.
+(func (export "phase32") (param $y i32) (param $n i32) (param $tau0 f64) (param $x i32)
+  (local $k i32) (local $v f64) (local $y0 f64) (local $mean f64) (local $constant i32) (local $acc f64)
+  (local.set $constant (i32.const 1))
+  (if (i32.gt_s (local.get $n) (i32.const 0))
+    (then (local.set $y0 (f64.promote_f32 (f32.load (i32.add (local.get $y) (i32.shl (i32.const 0) (i32.const 2))))))))
+  (block $done
+    (loop $sum
+      (br_if $done (i32.ge_s (local.get $k) (local.get $n)))
+      (local.set $v (f64.promote_f32 (f32.load (i32.add (local.get $y) (i32.shl (local.get $k) (i32.const 2))))))
+      (local.set $mean (f64.add (local.get $mean) (local.get $v)))
+      (if (f64.ne (local.get $v) (local.get $y0)) (then (local.set $constant (i32.const 0))))
+      (local.set $k (i32.add (local.get $k) (i32.const 1)))
+      (br $sum)))
+  (local.set $mean
+    (if (result f64) (i32.eqz (local.get $n)) (then (f64.const 0))
+      (else (if (result f64) (local.get $constant) (then (local.get $y0))
+        (else (f64.div (local.get $mean) (f64.convert_i32_s (local.get $n))))))))
+  (f64.store (local.get $x) (f64.const 0))
+  (local.set $k (i32.const 0))
+  (block $done2
+    (loop $cum
+      (br_if $done2 (i32.ge_s (local.get $k) (local.get $n)))
+      (local.set $acc (f64.add (local.get $acc) (f64.mul (f64.sub (f64.promote_f32 (f32.load (i32.add (local.get $y) (i32.shl (local.get $k) (i32.const 2))))) (local.get $mean)) (local.get $tau0))))
+      (f64.store (i32.add (local.get $x) (i32.shl (i32.add (local.get $k) (i32.const 1)) (i32.const 3))) (local.get $acc))
+      (local.set $k (i32.add (local.get $k) (i32.const 1)))
+      (br $cum))))
+
+(func (export "phase64") (param $y i32) (param $n i32) (param $tau0 f64) (param $x i32)
+  (local $k i32) (local $v f64) (local $y0 f64) (local $mean f64) (local $constant i32) (local $acc f64)
+  (local.set $constant (i32.const 1))
+  (if (i32.gt_s (local.get $n) (i32.const 0))
+    (then (local.set $y0 (f64.load (i32.add (local.get $y) (i32.shl (i32.const 0) (i32.const 3)))))))
+  (block $done
+    (loop $sum
+      (br_if $done (i32.ge_s (local.get $k) (local.get $n)))
+      (local.set $v (f64.load (i32.add (local.get $y) (i32.shl (local.get $k) (i32.const 3)))))
+      (local.set $mean (f64.add (local.get $mean) (local.get $v)))
+      (if (f64.ne (local.get $v) (local.get $y0)) (then (local.set $constant (i32.const 0))))
+      (local.set $k (i32.add (local.get $k) (i32.const 1)))
+      (br $sum)))
+  (local.set $mean
+    (if (result f64) (i32.eqz (local.get $n)) (then (f64.const 0))
+      (else (if (result f64) (local.get $constant) (then (local.get $y0))
+        (else (f64.div (local.get $mean) (f64.convert_i32_s (local.get $n))))))))
+  (f64.store (local.get $x) (f64.const 0))
+  (local.set $k (i32.const 0))
+  (block $done2
+    (loop $cum
+      (br_if $done2 (i32.ge_s (local.get $k) (local.get $n)))
+      (local.set $acc (f64.add (local.get $acc) (f64.mul (f64.sub (f64.load (i32.add (local.get $y) (i32.shl (local.get $k) (i32.const 3)))) (local.get $mean)) (local.get $tau0))))
+      (f64.store (i32.add (local.get $x) (i32.shl (i32.add (local.get $k) (i32.const 1)) (i32.const 3))) (local.get $acc))
+      (local.set $k (i32.add (local.get $k) (i32.const 1)))
+      (br $cum))))
 )

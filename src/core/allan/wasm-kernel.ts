@@ -26,6 +26,8 @@ interface Globals {
 interface KernelExports {
   memory: WasmMemory;
   overlappingSums(x: number, nPhase: number, ms: number, count: number, out: number): void;
+  phase32(y: number, n: number, tau0S: number, x: number): void;
+  phase64(y: number, n: number, tau0S: number, x: number): void;
 }
 
 let kernel: KernelExports | null | undefined;
@@ -63,18 +65,54 @@ export function wasmKernelAvailable(): boolean {
 const align = (bytes: number) => Math.ceil(bytes / 16) * 16;
 
 /**
+ * Where things sit in the module's memory for a phase of `nPhase` values (x at 0): the rate
+ * samples (room for doubles) after it, then the averaging factors and their sums.
+ */
+function layout(nPhase: number, mCount: number) {
+  const yAt = align(nPhase * 8);
+  const msAt = 2 * yAt;
+  const outAt = msAt + align(mCount * 4);
+  return { yAt, msAt, outAt, end: outAt + mCount * 8 };
+}
+
+/**
  * A Float64Array of `nPhase` values for the phase of one axis: in the kernel's memory when it
- * runs (with room after it for `mCount` averaging factors and their sums), else a plain array
- * (one per length, reused). A view stays valid until a call on this thread with a larger size
- * (growing the memory detaches old views): take one per axis, right before using it.
+ * runs (with room for the rate samples and `mCount` averaging factors and their sums), else a
+ * plain array (one per length, reused). A view stays valid until a call on this thread with a
+ * larger size (growing the memory detaches old views): take one per axis, right before using it.
  */
 export function allanScratch(nPhase: number, mCount: number): Float64Array {
   const k = instance();
   if (!k) return plain?.length === nPhase ? plain : (plain = new Float64Array(nPhase));
-  const need = align(nPhase * 8) + align(mCount * 4) + mCount * 8;
+  const need = layout(nPhase, mCount).end;
   const have = k.memory.buffer.byteLength;
   if (need > have) k.memory.grow(Math.ceil((need - have) / 65536));
   return new Float64Array(k.memory.buffer, 0, nPhase);
+}
+
+/** True when `x` is a phase view this thread's kernel handed out (allanScratch). */
+function owned(k: KernelExports | null | undefined, x: Float64Array): k is KernelExports {
+  return !!k && x.buffer === k.memory.buffer && x.byteOffset === 0;
+}
+
+/**
+ * phaseFromRate (allan-deviation.ts) in the module, for an `out` that allanScratch handed out:
+ * y copied in beside it, the same loops in the same order (same bits). False when the caller
+ * must run the JS loops (x elsewhere, or y neither Float32Array nor Float64Array).
+ */
+export function wasmPhase(y: ArrayLike<number>, tau0S: number, out: Float64Array): boolean {
+  const k = kernel;
+  const n = y.length;
+  if (!owned(k, out) || out.length < n + 1) return false;
+  const { yAt } = layout(out.length, 0);
+  if (y instanceof Float32Array) {
+    new Float32Array(k.memory.buffer, yAt, n).set(y);
+    k.phase32(yAt, n, tau0S, 0);
+  } else if (y instanceof Float64Array) {
+    new Float64Array(k.memory.buffer, yAt, n).set(y);
+    k.phase64(yAt, n, tau0S, 0);
+  } else return false;
+  return true;
 }
 
 /**
@@ -91,11 +129,9 @@ export function wasmOverlappingSums(
   progress?: (fraction: number) => void,
 ): boolean {
   const k = kernel; // only an instance that handed out x can own it
-  if (!k || x.buffer !== k.memory.buffer || x.byteOffset !== 0 || x.length < nPhase) return false;
-  const msAt = align(x.length * 8);
-  const outAt = msAt + align(ms.length * 4);
-  if (outAt + ms.length * 8 > k.memory.buffer.byteLength) return false;
-  if (outAt + ms.length * 8 >= 2 ** 31) return false; // byte offsets are i32 in the module
+  if (!owned(k, x) || x.length < nPhase) return false;
+  const { msAt, outAt, end } = layout(x.length, ms.length);
+  if (end > k.memory.buffer.byteLength || end >= 2 ** 31) return false; // no room; offsets are i32 in the module
   if (ms.some((m) => !Number.isInteger(m) || m < 1 || 2 * m > nPhase - 1)) return false; // allanDeviation's usable m only
   new Int32Array(k.memory.buffer, msAt, ms.length).set(ms);
   onBlock = progress;

@@ -53,6 +53,24 @@ describe('WebAssembly overlapping sums', () => {
     });
   }
 
+  it('the phase (phaseFromRate) in the module: the same bits as the JS loops, Float32 and Float64, constant, NaN, empty', () => {
+    const f32 = rate(20_001, 3);
+    const f64 = Float64Array.from(rate(20_001, 4), (v, i) => v + 1e-9 * i);
+    const cases: [string, Float32Array | Float64Array][] = [
+      ['float32', f32], ['float64', f64],
+      ['constant', new Float32Array(5000).fill(9.81)], // σ = 0 exactly: the mean is the value
+      ['NaN inside', Float64Array.from(f64, (v, i) => (i === 777 ? NaN : v))],
+      ['one sample', new Float32Array([1.5])], ['empty', new Float32Array(0)],
+    ];
+    for (const [name, y] of cases) {
+      const js = phaseFromRate(y, 0.01, new Float64Array(y.length + 1)); // a plain array: the JS loops
+      const wasm = phaseFromRate(y, 0.01, allanScratch(y.length + 1, 1));
+      expect(wasm.buffer).not.toBe(js.buffer);
+      for (let i = 0; i <= y.length; i++) if (!Object.is(wasm[i], js[i])) expect([name, i, wasm[i]]).toEqual([name, i, js[i]]);
+    }
+    expect(phaseFromRate(new Float32Array(5000).fill(9.81), 0.01, allanScratch(5001, 1)).every((v) => v === 0)).toBe(true);
+  });
+
   it('reports progress as the JS kernel does, and a throw from it (a cancel) ends the call', () => {
     const n = 2_000_000; // 245 blocks: progress at blocks 63, 127, 191
     const y = rate(n, 5);
