@@ -56,6 +56,26 @@ describe('SessionCsvParser channels: float32', () => {
     expect(Array.from(f32.timeS)).toEqual(Array.from(f64.timeS));
   });
 
+  it('rows of short decimals (the WebAssembly row scanner takes them, appended as Float64 columns) are rounded to float32 the same way', () => {
+    const rng = createRng(15);
+    const cells: string[][] = [];
+    for (let i = 0; i < 5000; i++) {
+      cells.push([(i / 100).toFixed(2), ...Array.from({ length: 6 }, (_, c) => (c === 2 ? 9.8 : 0) + rng.normal() * 0.1).map((v) => v.toFixed(6))]);
+    }
+    const text = `${CSV_HEADER.replace(',step', '')}\n${cells.map((r) => r.join(',')).join('\n')}\n`;
+    const rec = parseSessionCsv(text, 'd.csv', { channels: 'float32' });
+    const cols = [rec.timeS, ...rec.accMps2, ...rec.gyroDps];
+    let rounded = 0;
+    for (let i = 0; i < cells.length; i++) {
+      expect(rec.timeS[i]).toBe(Number(cells[i][0]));
+      for (let c = 1; c < 7; c++) {
+        expect(cols[c][i]).toBe(Math.fround(Number(cells[i][c])));
+        if (cols[c][i] !== Number(cells[i][c])) rounded++;
+      }
+    }
+    expect(rounded).toBeGreaterThan(5000 * 5); // six-decimal cells are rarely float32 values: the rounding is there to see
+  });
+
   it('keeps Float32 across the columns growing (pieces of any size, doublings)', () => {
     const { text, cells } = csvRows(9000, 13); // > 2 × the initial 4096 rows: two doublings
     const p = new SessionCsvParser('b.csv', { channels: 'float32' });
