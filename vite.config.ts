@@ -93,6 +93,11 @@ export default defineConfig(({ mode }) => ({
     // Fonts stay files: an inlined data: font is refused by font-src 'self' (and not precached).
     assetsInlineLimit: (file: string) => (/\.(woff2?|ttf)$/.test(file) ? false : undefined),
     chunkSizeWarningLimit: 2000,
+    // No modulepreload polyfill (0.6 kB of the main chunk, issue 18's precache budget): Chrome,
+    // Firefox and Safari 17+ preload modules natively, and Vite's preload helper falls back to
+    // rel=preload where modulepreload is missing (it feature-tests relList), so an older Safari
+    // still fetches a screen's chunks side by side.
+    modulePreload: { polyfill: false },
   },
   server: { host: true },
   plugins: [
