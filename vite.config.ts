@@ -130,6 +130,10 @@ export default defineConfig(({ mode }) => ({
       workbox: {
         // Every lazily loaded chunk (Plotly included) must be precached, or offline has holes.
         globPatterns: ['**/*.{js,css,html,png,svg,webmanifest,woff2}'],
+        // ...except the main worker's in-thread fallbacks (src/worker/in-thread-*.ts): they run
+        // only where nested workers are missing (Safari 15.0–15.4), load on first use there, and
+        // would otherwise precache the analysis and import code a second time (~60 kB, issue 18)
+        globIgnores: ['**/in-thread-*.js'],
         maximumFileSizeToCacheInBytes: 8 * 1024 * 1024,
         navigateFallback: 'index.html',
       },

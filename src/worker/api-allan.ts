@@ -1,4 +1,5 @@
-import { AllanCancelled, analyzeAllan, AXIS_NAMES, mergeAllanResults, type AllanOptions, type AllanResult, type AxisName } from '../core/allan/analyze.ts';
+import type { AllanOptions, AllanResult } from '../core/allan/analyze.ts';
+import { AXIS_NAMES, mergeAllanResults, type AxisName } from '../core/allan/merge.ts';
 import { chooseSpan } from '../core/allan/span.ts';
 import type { AllanEstimator, TauSpec } from '../core/allan/tau-grid.ts';
 import { DataError } from '../core/errors.ts';
@@ -97,11 +98,7 @@ async function allanSession(sessionId: string, opts: AllanRunOptions, jobId: num
  */
 function runAnalysis(rec: Recording, options: AllanOptions, jobId: number, onProgress: (f: number) => void): Promise<AllanResult> {
   if (typeof Worker !== 'function') {
-    try {
-      return Promise.resolve(analyzeAllan(rec, options, onProgress, () => isCancelled(jobId)));
-    } catch (e) {
-      return Promise.reject(e instanceof AllanCancelled ? new CancelledError() : e);
-    }
+    return import('./in-thread-allan.ts').then((m) => m.analyzeInThread(rec, options, onProgress, () => isCancelled(jobId)));
   }
   const cores = (self as unknown as { navigator?: { hardwareConcurrency?: number } }).navigator?.hardwareConcurrency ?? 1;
   // ≥ 4: phones have 6–8 real cores; on 2 logical CPUs that are one hyperthreaded core the two

@@ -1,4 +1,5 @@
-import { folderNameOf, type ImportDescription } from '../core/import/import.ts';
+import type { ImportDescription } from '../core/import/import.ts';
+import { folderNameOf } from '../core/import/folder-paths.ts';
 import { parseImport } from './import-runner.ts';
 import { formatSessionCsv, type SessionCsvOptions } from '../core/csv/session-csv-format.ts';
 import { minMaxEnvelope, type Envelope } from '../core/recording/decimate.ts';

@@ -1,6 +1,7 @@
 import { DataError } from '../core/errors.ts';
 import type { ImportJobMessage } from './import-job.ts';
-import { readImport, withEntryPaths, type ImportRequest, type ParsedImport } from './import-read.ts';
+import type { ParsedImport } from './import-read.ts';
+import { withEntryPaths, type ImportRequest } from './import-request.ts';
 import { CancelledError, checkCancelled, isCancelled, yieldToEvents } from './jobs.ts';
 import type { ProgressFn } from './result.ts';
 import { WORKER_TEXTS as T } from './texts.ts';
@@ -17,11 +18,12 @@ const CANCEL_POLL_MS = 50;
  */
 export function parseImport(req: ImportRequest, jobId: number, onProgress: ProgressFn): Promise<ParsedImport> {
   if (typeof Worker !== 'function') {
-    return readImport(req, (f) => onProgress(f, 'reading'), async () => {
+    // on demand (in-thread-import.ts): the readers are in the job worker's bundle already
+    return import('./in-thread-import.ts').then((m) => m.readImport(req, (f) => onProgress(f, 'reading'), async () => {
       checkCancelled(jobId);
       await yieldToEvents(); // a cancel pressed during this slice arrives here
       checkCancelled(jobId);
-    });
+    }));
   }
   const job = new Worker(new URL('./import-job.ts', import.meta.url), { type: 'module' });
   return new Promise<ParsedImport>((resolve, reject) => {

@@ -159,7 +159,7 @@ export function overlappingSums(
         k++; // 2m done with m
       } else out[k] += blockSum(x, c, Math.min(c + BLOCK - 1, nPhase - 1 - 2 * m), m);
     }
-    if (onBlock && (b & 63) === 63) onBlock(c / maxLast);
+    if (onBlock && (b & 7) === 7) onBlock(c / maxLast); // every 8 blocks (65 536 samples): a 2-h record moves the bar within each axis
   }
 }
 

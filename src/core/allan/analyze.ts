@@ -15,8 +15,9 @@ import { tauGrid, type AllanEstimator, type TauSpec } from './tau-grid.ts';
 import { allanMotionNotes } from '../stillness/checks.ts';
 import { allanScratch } from './wasm-kernel.ts';
 
-export const AXIS_NAMES = ['acc_x', 'acc_y', 'acc_z', 'gyro_x', 'gyro_y', 'gyro_z'] as const;
-export type AxisName = (typeof AXIS_NAMES)[number];
+import { AllanCancelled, AXIS_NAMES, type AxisName } from './merge.ts';
+
+export { AllanCancelled, AXIS_NAMES, mergeAllanResults, type AxisName } from './merge.ts';
 
 export interface AllanOptions {
   taus?: TauSpec;
@@ -98,14 +99,6 @@ export interface AllanResult {
   calibration: string | null;
   axes: Record<AxisName, AllanAxis>;
   notes: CoreText[];
-}
-
-/** Thrown (name 'AllanCancelled') when `isCancelled()` turns true mid-analysis. */
-export class AllanCancelled extends Error {
-  constructor() {
-    super('Allan analysis cancelled');
-    this.name = 'AllanCancelled';
-  }
 }
 
 /**
@@ -255,22 +248,6 @@ function clockOf(g: SensorSeries): AllanClock {
     missed_frames: g.series.missedFrames,
     doubled_frames: g.series.doubledFrames,
   };
-}
-
-/**
- * Joins analyses of disjoint axis subsets of the same recording and options (axes in order). The
- * record-level parts (span, timing, notes) are the first part's: later parts may be run with
- * `recordNotes: false`.
- */
-export function mergeAllanResults(parts: AllanResult[]): AllanResult {
-  if (parts.length === 0) throw new Error('mergeAllanResults: nothing to merge');
-  const axes = {} as Record<AxisName, AllanAxis>;
-  for (const name of AXIS_NAMES) {
-    const from = parts.find((p) => p.axes[name]);
-    if (from) axes[name] = from.axes[name];
-  }
-  const clocks = Object.assign({}, ...parts.map((p) => p.clocks ?? {})) as AllanResult['clocks'];
-  return { ...parts[0], axes, ...(parts[0].clocks ? { clocks } : {}) };
 }
 
 function analyzeAxis(

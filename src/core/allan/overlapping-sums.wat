@@ -125,7 +125,7 @@
                     (call $blockSum (local.get $x) (local.get $end) (local.get $m) (local.get $c) (v128.const f64x2 0 0) (v128.const f64x2 0 0)))))
                 (local.set $k (i32.add (local.get $k) (i32.const 1)))))
             (br $eachM)))
-        (if (i32.eq (i32.and (local.get $b) (i32.const 63)) (i32.const 63))
+        (if (i32.eq (i32.and (local.get $b) (i32.const 7)) (i32.const 7)) ;; progress every 8 blocks, as the JS kernel
           (then (call $progress (f64.div (f64.convert_i32_s (local.get $c)) (f64.convert_i32_s (local.get $maxLast))))))
         (local.set $c (i32.add (local.get $c) (i32.const 8192)))
         (local.set $b (i32.add (local.get $b) (i32.const 1)))

@@ -119,7 +119,7 @@ export function wasmPhase(y: ArrayLike<number>, tau0S: number, out: Float64Array
  * overlappingSums (allan-deviation.ts) for a phase `x` that `allanScratch` handed out: true when
  * the WebAssembly kernel wrote the sums into `out`, false when the caller must run the JS kernel
  * (no WebAssembly here, x elsewhere, or no room for the ms). `progress` is called as the JS
- * kernel's onBlock is (every 64 blocks); an exception it throws (a cancel) ends the call.
+ * kernel's onBlock is (every 8 blocks); an exception it throws (a cancel) ends the call.
  */
 export function wasmOverlappingSums(
   x: Float64Array,

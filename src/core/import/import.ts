@@ -8,6 +8,9 @@ import { assemblePhyphox } from './phyphox.ts';
 import { assembleSensorLogger } from './sensor-logger.ts';
 import { detectFormat } from './sniff.ts';
 import { IMPORT_TEXTS as T } from './texts.ts';
+import { folderEntryPath, folderNameOf } from './folder-paths.ts';
+
+export { folderEntryPath, folderNameOf };
 import { inArchive, ZipReader } from './zip-reader.ts';
 
 export { describeImport, type ImportDescription } from './describe.ts';
@@ -117,23 +120,6 @@ export function createFolderImporter(folderName: string): FolderImporter {
       });
     },
   };
-}
-
-/**
- * The entry name of a file chosen with a folder picker: `webkitRelativePath` without the picked
- * folder's own name (`MyExport/meta/time.csv` → `meta/time.csv`), so that the names are those
- * of the ZIP's entries; a file chosen on its own keeps its name.
- */
-export function folderEntryPath(relativePath: string, fileName: string): string {
-  if (!relativePath) return fileName;
-  const parts = relativePath.split('/');
-  return parts.length > 1 ? parts.slice(1).join('/') : relativePath;
-}
-
-/** The picked folder's name from a `webkitRelativePath` (the first component), if there is one. */
-export function folderNameOf(relativePath: string): string | undefined {
-  const parts = relativePath.split('/');
-  return parts.length > 1 ? parts[0] : undefined;
 }
 
 const listNames = (names: string[]) => (names.length > 8 ? [...names.slice(0, 8), '…'] : names).join(', ');

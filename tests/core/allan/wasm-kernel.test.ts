@@ -72,7 +72,7 @@ describe('WebAssembly overlapping sums', () => {
   });
 
   it('reports progress as the JS kernel does, and a throw from it (a cancel) ends the call', () => {
-    const n = 2_000_000; // 245 blocks: progress at blocks 63, 127, 191
+    const n = 2_000_000; // 245 blocks: progress at blocks 7, 15, …, 239
     const y = rate(n, 5);
     const ms = tauGrid(n, 0.01, 'octave', 'overlapping').m;
     const x = allanScratch(n + 1, ms.length);
@@ -82,7 +82,7 @@ describe('WebAssembly overlapping sums', () => {
     overlappingSums(x, n + 1, ms, new Float64Array(ms.length), (f) => seenJs.push(f));
     wasmOverlappingSums(x, n + 1, ms, new Float64Array(ms.length), (f) => seenWasm.push(f));
     expect(seenWasm).toEqual(seenJs);
-    expect(seenWasm.length).toBe(3);
+    expect(seenWasm.length).toBe(30);
     let calls = 0;
     expect(() => wasmOverlappingSums(x, n + 1, ms, new Float64Array(ms.length), () => {
       if (++calls === 2) throw new Error('cancelled');
