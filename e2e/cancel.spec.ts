@@ -4,8 +4,9 @@ import { tid } from './support.ts';
 /**
  * Cancel and the job runner (issue 16: a no-op cancel left the specs green; issue 15 item 16: a
  * language switch silently cancelled a running analysis, and Cancel said "cancelled" for a run
- * that had finished). The Allan analysis of the 2-hour example on the dense τ grid runs for
- * seconds here, long enough to act on mid-way; waits are on the progress bar's value.
+ * that had finished). The cancel acts on every τ of 20 minutes of the 2-hour example, seconds of
+ * work, so it lands mid-way; the language switch holds the Allan result back instead (the
+ * WebAssembly kernel ends a dense run in about a second). Waits are on the progress bar's value.
  */
 
 async function openAllan(page: Page) {
@@ -23,11 +24,16 @@ const fraction = (page: Page) => tid(page, 'allan-progress').evaluate((el) => (e
 test('cancel mid-way: the analysis stops below 100 %, nothing is kept (no results, the report has no run on screen), the next run works', async ({ page }) => {
   test.setTimeout(180_000);
   await openAllan(page);
-  await tid(page, 'allan-grid').selectOption('dense');
+  // every τ of the first 20 minutes (72 000 samples: ~1.3e9 second differences, under the 'all'
+  // grid's limit): several seconds even with the WebAssembly kernel, so the cancel lands mid-way
+  await tid(page, 'allan-grid').selectOption('all');
+  await tid(page, 'allan-from').fill('0');
+  await tid(page, 'allan-to').fill('1200');
   const sessionId = await tid(page, 'allan-session').inputValue();
   await tid(page, 'allan-run').click();
   await tid(page, 'allan-guess-white_noise').click(); // answered, but the run will not finish: not kept
-  await expect.poll(() => fraction(page), { timeout: 60_000 }).toBeGreaterThan(0.02); // past reading: computing
+  // polled every 20 ms: the dense run computes for about a second here, and the cancel must land in it
+  await expect.poll(() => fraction(page), { timeout: 60_000, intervals: [20] }).toBeGreaterThan(0.02); // past reading: computing
   await tid(page, 'allan-cancel').click();
   const cancelled = tid(page, 'allan-cancelled');
   await expect(cancelled).toContainText('cancelled and stopped', { timeout: 30_000 });
@@ -38,8 +44,10 @@ test('cancel mid-way: the analysis stops below 100 %, nothing is kept (no result
   await expect(tid(page, 'allan-results')).toBeEmpty();
   await expect(tid(page, 'allan-finished-first')).toHaveCount(0);
 
-  // the next run (octave grid) completes, with results
+  // the next run (octave grid, the whole record) completes, with results
   await tid(page, 'allan-grid').selectOption('octave');
+  await tid(page, 'allan-from').fill('');
+  await tid(page, 'allan-to').fill('');
   await tid(page, 'allan-run').click();
   await tid(page, 'allan-guess-skip').click();
   await expect(tid(page, 'allan-coef-table')).toBeVisible({ timeout: 60_000 });
@@ -52,21 +60,24 @@ test('cancel mid-way: the analysis stops below 100 %, nothing is kept (no result
 
 test('a language switch during an analysis: it goes on, its progress and results in the new language (phone)', async ({ page }) => {
   test.setTimeout(180_000);
+  // The Allan result is held back on its way to the page (holdAllanResult), so for the page the
+  // run is still going when the language changes, however fast the machine: the WebAssembly
+  // kernel finished the dense run between two polls of the bar. Every other reply passes.
+  await page.addInitScript(holdWorkerReplies);
   await openAllan(page);
   await tid(page, 'allan-grid').selectOption('dense');
+  await page.evaluate(() => ((window as unknown as { __holdAllan: boolean }).__holdAllan = true));
   await tid(page, 'allan-run').click();
   await expect.poll(() => fraction(page), { timeout: 60_000 }).toBeGreaterThan(0.02);
   const before = await fraction(page);
   await tid(page, 'language-switch').click();
   await expect(page.locator('html')).toHaveAttribute('lang', 'zh-CN');
-  // the same job, adopted by the new mount (it may have finished meanwhile: then its result)
+  // the same job, adopted by the new mount, still running, its labels Chinese
   await expect(tid(page, 'allan-carried')).toHaveText('切换语言时分析继续进行。');
   await expect(tid(page, 'allan-cancelled')).toHaveCount(0);
-  const running = await tid(page, 'allan-cancel').count();
-  if (running) {
-    await expect(tid(page, 'allan-cancel')).toHaveText('取消'); // the run card's labels are Chinese
-    expect(await fraction(page)).toBeGreaterThanOrEqual(before); // it goes on from where it was, never from 0
-  }
+  await expect(tid(page, 'allan-cancel')).toHaveText('取消');
+  expect(await fraction(page)).toBeGreaterThanOrEqual(before); // it goes on from where it was, never from 0
+  await page.evaluate(() => (window as unknown as { __release(): void }).__release());
   await tid(page, 'allan-guess-skip').click();
   await expect(tid(page, 'allan-coef-table')).toBeVisible({ timeout: 90_000 });
   await expect(tid(page, 'allan-results-title')).toContainText('结果');
@@ -78,17 +89,23 @@ test('a language switch during an analysis: it goes on, its progress and results
  * pressed after the worker has finished but before its result arrives, every time.
  */
 function holdWorkerReplies() {
-  const w = window as unknown as { __hold: boolean; __held: (() => void)[]; __release(): void };
+  const w = window as unknown as { __hold: boolean; __holdAllan: boolean; __held: (() => void)[]; __release(): void };
   w.__hold = false;
+  w.__holdAllan = false; // only the reply that carries an Allan result (an object with sample_rate_hz and axes)
   w.__held = [];
   w.__release = () => {
     w.__hold = false;
+    w.__holdAllan = false;
     for (const f of w.__held.splice(0)) f();
   };
+  const carriesAllan = (v: unknown, depth = 0): boolean =>
+    !!v && typeof v === 'object' && depth < 5 &&
+    (('sample_rate_hz' in v && 'axes' in v) || Object.values(v).some((x) => carriesAllan(x, depth + 1)));
   const add = Worker.prototype.addEventListener;
   Worker.prototype.addEventListener = function (this: Worker, type: string, fn: EventListenerOrEventListenerObject, opts?: boolean | AddEventListenerOptions) {
     if (type !== 'message' || typeof fn !== 'function') return add.call(this, type, fn, opts);
-    return add.call(this, type, (e: Event) => (w.__hold ? w.__held.push(() => fn.call(this, e)) : fn.call(this, e)), opts);
+    const held = (e: Event) => w.__hold || (w.__holdAllan && carriesAllan((e as MessageEvent).data));
+    return add.call(this, type, (e: Event) => (held(e) ? w.__held.push(() => fn.call(this, e)) : fn.call(this, e)), opts);
   } as typeof Worker.prototype.addEventListener;
 }
 
