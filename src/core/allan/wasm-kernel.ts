@@ -1,3 +1,4 @@
+import { instantiateCoreWasm } from '../wasm-module.ts';
 import { OVERLAPPING_SUMS_WASM } from './overlapping-sums-wasm.ts';
 
 /**
@@ -10,17 +11,9 @@ import { OVERLAPPING_SUMS_WASM } from './overlapping-sums-wasm.ts';
  * One instance per thread (each worker and the CLI's helper thread load their own).
  */
 
-/** The few WebAssembly and base64 globals used (core's tsconfig has no DOM lib; Node and browsers have them). */
 interface WasmMemory {
   readonly buffer: ArrayBuffer;
   grow(pages: number): number;
-}
-interface Globals {
-  WebAssembly?: {
-    Module: new (bytes: Uint8Array) => object;
-    Instance: new (module: object, imports: object) => { exports: unknown };
-  };
-  atob?: (base64: string) => string;
 }
 
 interface KernelExports {
@@ -37,17 +30,7 @@ let plain: Float64Array | undefined;
 /** The instance, or null when this engine cannot run it (then the JS kernel runs). */
 function instance(): KernelExports | null {
   if (kernel !== undefined) return kernel;
-  const { WebAssembly: wasm, atob } = globalThis as unknown as Globals;
-  try {
-    if (!wasm || !atob) throw new Error('no WebAssembly');
-    const bytes = Uint8Array.from(atob(OVERLAPPING_SUMS_WASM), (c) => c.charCodeAt(0));
-    // synchronous compile: allowed for a module this small even on a main thread (Chrome: ≤ 4 kB)
-    const module = new wasm.Module(bytes);
-    const env = { progress: (f: number) => onBlock?.(f) };
-    kernel = new wasm.Instance(module, { env }).exports as KernelExports;
-  } catch {
-    kernel = null; // no WebAssembly, no SIMD, or compilation refused
-  }
+  kernel = instantiateCoreWasm<KernelExports>(OVERLAPPING_SUMS_WASM, { env: { progress: (f: number) => onBlock?.(f) } });
   return kernel;
 }
 

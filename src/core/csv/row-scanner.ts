@@ -1,5 +1,6 @@
 import { POW10 } from './fast-number.ts';
 import { ROW_SCANNER_WASM } from './row-scanner-wasm.ts';
+import { instantiateCoreWasm } from '../wasm-module.ts';
 
 /**
  * The app CSV's plain data rows read in WebAssembly (row-scanner.wat): the same values, to the
@@ -10,15 +11,6 @@ import { ROW_SCANNER_WASM } from './row-scanner-wasm.ts';
  * every line itself, with the same results.
  */
 
-/** The few WebAssembly and base64 globals used (core's tsconfig has no DOM lib). */
-interface Globals {
-  WebAssembly?: {
-    Module: new (bytes: Uint8Array) => object;
-    Instance: new (module: object, imports: object) => { exports: unknown };
-  };
-  atob?: (base64: string) => string;
-}
-
 interface ScannerExports {
   memory: { readonly buffer: ArrayBuffer; grow(pages: number): number };
   scanRows(src: number, start: number, end: number, hasStep: number, lastT: number, cols: number, cap: number, maxLine: number): number;
@@ -28,22 +20,14 @@ interface ScannerExports {
 
 /** Rows per scan call: the seven Float64 columns of one call take 7 × 8 × 65 536 B = 3.7 MB. */
 export const SCAN_CAP = 1 << 16;
-const CAP = SCAN_CAP;
 const SRC = 256; // after POW10 (23 doubles)
 
 let scanner: ScannerExports | null | undefined;
 
 function instance(): ScannerExports | null {
   if (scanner !== undefined) return scanner;
-  const { WebAssembly: wasm, atob } = globalThis as unknown as Globals;
-  try {
-    if (!wasm || !atob) throw new Error('no WebAssembly');
-    const bytes = Uint8Array.from(atob(ROW_SCANNER_WASM), (c) => c.charCodeAt(0));
-    scanner = new wasm.Instance(new wasm.Module(bytes), {}).exports as ScannerExports;
-    new Float64Array(scanner.memory.buffer, 0, POW10.length).set(POW10);
-  } catch {
-    scanner = null;
-  }
+  scanner = instantiateCoreWasm<ScannerExports>(ROW_SCANNER_WASM);
+  if (scanner) new Float64Array(scanner.memory.buffer, 0, POW10.length).set(POW10);
   return scanner;
 }
 
@@ -72,7 +56,7 @@ export function loadChunk(chunk: Uint8Array): boolean {
   const s = instance();
   if (!s) return false;
   colsAt = Math.ceil((SRC + chunk.length) / 8) * 8;
-  const need = colsAt + 7 * CAP * 8;
+  const need = colsAt + 7 * SCAN_CAP * 8;
   if (need >= 2 ** 31) return false; // i32 offsets
   const have = s.memory.buffer.byteLength;
   if (need > have) s.memory.grow(Math.ceil((need - have) / 65536));
@@ -90,8 +74,8 @@ export function loadChunk(chunk: Uint8Array): boolean {
 export function scanRows(start: number, hasStep: boolean, lastT: number, maxLine: number): ScannedRows {
   const s = instance();
   if (!s || loadedBytes < 0) throw new Error('scanRows: no chunk loaded');
-  const rows = s.scanRows(SRC, start, loadedBytes, hasStep ? 1 : 0, lastT, colsAt, CAP, maxLine);
+  const rows = s.scanRows(SRC, start, loadedBytes, hasStep ? 1 : 0, lastT, colsAt, SCAN_CAP, maxLine);
   const buffer = s.memory.buffer;
-  const columns = Array.from({ length: 7 }, (_, c) => new Float64Array(buffer, colsAt + c * CAP * 8, rows));
+  const columns = Array.from({ length: 7 }, (_, c) => new Float64Array(buffer, colsAt + c * SCAN_CAP * 8, rows));
   return { rows, columns, next: s.stoppedAt(), lastT: rows ? s.lastTime() : lastT };
 }
