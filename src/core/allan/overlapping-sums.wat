@@ -4,6 +4,8 @@
 ;; s0..s3 are here two f64x2 lanes pairs (s0,s1) and (s2,s3); terms i ≡ j (mod 4) go to lane j
 ;; within each 8192-sample block; the tail of a range goes into s0; a block's sum is
 ;; (s0 + s1) + (s2 + s3). No fused multiply-add (plain f64x2.mul then f64x2.add), as in JS.
+;; 2·x[i+m] is x[i+m] + x[i+m] in the SIMD loops: exact, so the same bits as JS's 2 * x, and V8
+;; rebuilt the constant 2 in every pass of the loop (issue 18: ~8 % of the kernel, 2-core VM).
 ;; Memory: x = phase f64[nPhase], y = the rate (for the phase), ms = i32[count], out = f64[count],
 ;; byte offsets given by the caller (wasm-kernel.ts). Compiled by scripts/build-wasm.mjs into overlapping-sums-wasm.ts.
 (module
@@ -12,7 +14,7 @@
 
   ;; Σ over i in [from, end] of (x[i+2m] − 2x[i+m] + x[i])², lanes (s0,s1),(s2,s3) resumed from a01/a23
   (func $blockSum (param $x i32) (param $end i32) (param $m i32) (param $from i32) (param $a01 v128) (param $a23 v128) (result f64)
-    (local $i i32) (local $pm i32) (local $p2 i32) (local $d v128) (local $s f64) (local $ds f64) (local $two v128) (local $p i32)
+    (local $i i32) (local $pm i32) (local $p2 i32) (local $d v128) (local $xm v128) (local $s f64) (local $ds f64) (local $two v128) (local $p i32)
     (local.set $two (f64x2.splat (f64.const 2)))
     (local.set $pm (i32.shl (local.get $m) (i32.const 3)))
     (local.set $p2 (i32.shl (local.get $m) (i32.const 4)))
@@ -22,12 +24,12 @@
         (br_if $done (i32.gt_s (i32.add (local.get $i) (i32.const 3)) (local.get $end)))
         (local.set $p (i32.add (local.get $x) (i32.shl (local.get $i) (i32.const 3))))
         (local.set $d (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p2)))
-                                            (f64x2.mul (local.get $two) (v128.load (i32.add (local.get $p) (local.get $pm)))))
+                                            (f64x2.add (local.tee $xm (v128.load (i32.add (local.get $p) (local.get $pm)))) (local.get $xm)))
                                  (v128.load (local.get $p))))
         (local.set $a01 (f64x2.add (local.get $a01) (f64x2.mul (local.get $d) (local.get $d))))
         (local.set $p (i32.add (local.get $p) (i32.const 16)))
         (local.set $d (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p2)))
-                                            (f64x2.mul (local.get $two) (v128.load (i32.add (local.get $p) (local.get $pm)))))
+                                            (f64x2.add (local.tee $xm (v128.load (i32.add (local.get $p) (local.get $pm)))) (local.get $xm)))
                                  (v128.load (local.get $p))))
         (local.set $a23 (f64x2.add (local.get $a23) (f64x2.mul (local.get $d) (local.get $d))))
         (local.set $i (i32.add (local.get $i) (i32.const 4)))
@@ -55,10 +57,11 @@
     (f64.store (local.get $q) (f64.add (f64.load (local.get $q)) (local.get $v))))
 
   ;; sums for m and 2m over the block [c, c + 8192) in one pass (x[i], x[i+2m] shared); 8191 = BLOCK − 1
+  ;; eight samples a pass, then four: each lane still takes its terms in order (the same bits)
   (func $blockPair (param $x i32) (param $nPhase i32) (param $m i32) (param $c i32) (param $out i32) (param $k i32)
     (local $endA i32) (local $endB i32) (local $i i32) (local $p i32) (local $pm i32) (local $p2 i32) (local $p4 i32)
     (local $a01 v128) (local $a23 v128) (local $b01 v128) (local $b23 v128) (local $two v128)
-    (local $lo v128) (local $q v128) (local $d v128) (local $e v128)
+    (local $lo v128) (local $xm v128) (local $q v128) (local $d v128) (local $e v128)
     (local.set $endA (call $min (i32.add (local.get $c) (i32.const 8191)) (i32.sub (i32.sub (local.get $nPhase) (i32.const 1)) (i32.shl (local.get $m) (i32.const 1)))))
     (local.set $endB (call $min (i32.add (local.get $c) (i32.const 8191)) (i32.sub (i32.sub (local.get $nPhase) (i32.const 1)) (i32.shl (local.get $m) (i32.const 2)))))
     (if (i32.lt_s (local.get $endB) (local.get $c))
@@ -71,6 +74,44 @@
     (local.set $p2 (i32.shl (local.get $m) (i32.const 4)))
     (local.set $p4 (i32.shl (local.get $m) (i32.const 5)))
     (local.set $i (local.get $c))
+    (block $done8
+      (loop $groups8
+        (br_if $done8 (i32.gt_s (i32.add (local.get $i) (i32.const 7)) (local.get $endB)))
+        (local.set $p (i32.add (local.get $x) (i32.shl (local.get $i) (i32.const 3))))
+        ;; lanes j = 0, 1
+        (local.set $lo (v128.load (local.get $p)))
+        (local.set $q (v128.load (i32.add (local.get $p) (local.get $p2))))
+        (local.set $d (f64x2.add (f64x2.sub (local.get $q) (f64x2.add (local.tee $xm (v128.load (i32.add (local.get $p) (local.get $pm)))) (local.get $xm))) (local.get $lo)))
+        (local.set $e (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p4))) (f64x2.add (local.get $q) (local.get $q))) (local.get $lo)))
+        (local.set $a01 (f64x2.add (local.get $a01) (f64x2.mul (local.get $d) (local.get $d))))
+        (local.set $b01 (f64x2.add (local.get $b01) (f64x2.mul (local.get $e) (local.get $e))))
+        ;; lanes j = 2, 3
+        (local.set $p (i32.add (local.get $p) (i32.const 16)))
+        (local.set $lo (v128.load (local.get $p)))
+        (local.set $q (v128.load (i32.add (local.get $p) (local.get $p2))))
+        (local.set $d (f64x2.add (f64x2.sub (local.get $q) (f64x2.add (local.tee $xm (v128.load (i32.add (local.get $p) (local.get $pm)))) (local.get $xm))) (local.get $lo)))
+        (local.set $e (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p4))) (f64x2.add (local.get $q) (local.get $q))) (local.get $lo)))
+        (local.set $a23 (f64x2.add (local.get $a23) (f64x2.mul (local.get $d) (local.get $d))))
+        (local.set $b23 (f64x2.add (local.get $b23) (f64x2.mul (local.get $e) (local.get $e))))
+        (local.set $i (i32.add (local.get $i) (i32.const 4)))
+        (local.set $p (i32.add (local.get $x) (i32.shl (local.get $i) (i32.const 3))))
+        ;; lanes j = 0, 1
+        (local.set $lo (v128.load (local.get $p)))
+        (local.set $q (v128.load (i32.add (local.get $p) (local.get $p2))))
+        (local.set $d (f64x2.add (f64x2.sub (local.get $q) (f64x2.add (local.tee $xm (v128.load (i32.add (local.get $p) (local.get $pm)))) (local.get $xm))) (local.get $lo)))
+        (local.set $e (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p4))) (f64x2.add (local.get $q) (local.get $q))) (local.get $lo)))
+        (local.set $a01 (f64x2.add (local.get $a01) (f64x2.mul (local.get $d) (local.get $d))))
+        (local.set $b01 (f64x2.add (local.get $b01) (f64x2.mul (local.get $e) (local.get $e))))
+        ;; lanes j = 2, 3
+        (local.set $p (i32.add (local.get $p) (i32.const 16)))
+        (local.set $lo (v128.load (local.get $p)))
+        (local.set $q (v128.load (i32.add (local.get $p) (local.get $p2))))
+        (local.set $d (f64x2.add (f64x2.sub (local.get $q) (f64x2.add (local.tee $xm (v128.load (i32.add (local.get $p) (local.get $pm)))) (local.get $xm))) (local.get $lo)))
+        (local.set $e (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p4))) (f64x2.add (local.get $q) (local.get $q))) (local.get $lo)))
+        (local.set $a23 (f64x2.add (local.get $a23) (f64x2.mul (local.get $d) (local.get $d))))
+        (local.set $b23 (f64x2.add (local.get $b23) (f64x2.mul (local.get $e) (local.get $e))))
+        (local.set $i (i32.add (local.get $i) (i32.const 4)))
+        (br $groups8)))
     (block $done
       (loop $groups
         (br_if $done (i32.gt_s (i32.add (local.get $i) (i32.const 3)) (local.get $endB)))
@@ -78,16 +119,16 @@
         ;; lanes j = 0, 1
         (local.set $lo (v128.load (local.get $p)))
         (local.set $q (v128.load (i32.add (local.get $p) (local.get $p2))))
-        (local.set $d (f64x2.add (f64x2.sub (local.get $q) (f64x2.mul (local.get $two) (v128.load (i32.add (local.get $p) (local.get $pm))))) (local.get $lo)))
-        (local.set $e (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p4))) (f64x2.mul (local.get $two) (local.get $q))) (local.get $lo)))
+        (local.set $d (f64x2.add (f64x2.sub (local.get $q) (f64x2.add (local.tee $xm (v128.load (i32.add (local.get $p) (local.get $pm)))) (local.get $xm))) (local.get $lo)))
+        (local.set $e (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p4))) (f64x2.add (local.get $q) (local.get $q))) (local.get $lo)))
         (local.set $a01 (f64x2.add (local.get $a01) (f64x2.mul (local.get $d) (local.get $d))))
         (local.set $b01 (f64x2.add (local.get $b01) (f64x2.mul (local.get $e) (local.get $e))))
         ;; lanes j = 2, 3
         (local.set $p (i32.add (local.get $p) (i32.const 16)))
         (local.set $lo (v128.load (local.get $p)))
         (local.set $q (v128.load (i32.add (local.get $p) (local.get $p2))))
-        (local.set $d (f64x2.add (f64x2.sub (local.get $q) (f64x2.mul (local.get $two) (v128.load (i32.add (local.get $p) (local.get $pm))))) (local.get $lo)))
-        (local.set $e (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p4))) (f64x2.mul (local.get $two) (local.get $q))) (local.get $lo)))
+        (local.set $d (f64x2.add (f64x2.sub (local.get $q) (f64x2.add (local.tee $xm (v128.load (i32.add (local.get $p) (local.get $pm)))) (local.get $xm))) (local.get $lo)))
+        (local.set $e (f64x2.add (f64x2.sub (v128.load (i32.add (local.get $p) (local.get $p4))) (f64x2.add (local.get $q) (local.get $q))) (local.get $lo)))
         (local.set $a23 (f64x2.add (local.get $a23) (f64x2.mul (local.get $d) (local.get $d))))
         (local.set $b23 (f64x2.add (local.get $b23) (f64x2.mul (local.get $e) (local.get $e))))
         (local.set $i (i32.add (local.get $i) (i32.const 4)))
