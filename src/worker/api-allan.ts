@@ -11,6 +11,7 @@ import { sessionRecording } from './api-sessions.ts';
 import { CancelledError, checkCancelled, isCancelled, yieldToEvents } from './jobs.ts';
 import { profileById } from './profiles.ts';
 import { guarded, type ProgressFn, type WorkerResult } from './result.ts';
+import { prepareStillness, recordStillness } from './stillness-memo.ts';
 import { WORKER_TEXTS as T } from './texts.ts';
 
 /** What the Allan screen asks for (AllanOptions with a stored profile id instead of the profile). */
@@ -60,6 +61,7 @@ export const allanApi = {
     return guarded(undefined, async () => {
       const rec = await sessionRecording(sessionId);
       const span = chooseSpan(rec, fromS, toS);
+      prepareStillness(rec); // for the Run that follows (its record notes)
       const t = rec.timeS;
       return {
         start_s: t[span.start],
@@ -80,7 +82,11 @@ async function allanSession(sessionId: string, opts: AllanRunOptions, jobId: num
   const calibration = await profileById(opts.profileId);
   await yieldToEvents(); // a cancel pressed while reading arrives here
   checkCancelled(jobId);
-  const options: AllanOptions = { taus: opts.taus, estimator: opts.estimator, fromS: opts.fromS, toS: opts.toS, calibration };
+  // the record notes' stillness: ready when the span proposal ran (prepareStillness), else here
+  const stillness = recordStillness(rec);
+  await yieldToEvents();
+  checkCancelled(jobId);
+  const options: AllanOptions = { taus: opts.taus, estimator: opts.estimator, fromS: opts.fromS, toS: opts.toS, calibration, stillness };
   const result = await runAnalysis(rec, options, jobId, (f) => onProgress(0.02 + 0.98 * f, 'computing'));
   onProgress(1, 'done');
   return {

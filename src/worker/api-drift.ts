@@ -8,6 +8,7 @@ import { sessionRecording } from './api-sessions.ts';
 import { checkCancelled, isCancelled, yieldToEvents } from './jobs.ts';
 import { profileById } from './profiles.ts';
 import { guarded, type ProgressFn, type WorkerResult } from './result.ts';
+import { recordStillness } from './stillness-memo.ts';
 import { DataError } from '../core/errors.ts';
 import { WORKER_TEXTS as T } from './texts.ts';
 import type { StillnessView } from './api-leveling.ts';
@@ -19,7 +20,7 @@ export { profileNoise, predictDrift as predict } from '../core/ins/drift-predict
 export type DriftProfileChoice = { kind: 'none' } | { kind: 'stored'; id: string } | { kind: 'truth' };
 
 /** The core's request (src/core/ins/drift-run.ts) with the profile chosen by id or as the truth. */
-export interface DriftRequest extends Omit<DriftRunRequest, 'profile'> {
+export interface DriftRequest extends Omit<DriftRunRequest, 'profile' | 'stillness'> {
   profile: DriftProfileChoice;
 }
 
@@ -51,7 +52,7 @@ async function driftSession(sessionId: string, req: DriftRequest, jobId: number,
   const { profile, source } = await chosenProfile(full, req.profile);
   // The runs are synchronous: a cancel posted meanwhile is seen between them (`between`), and
   // the kernel's own isCancelled poll catches a cancel flagged before a run started.
-  const run = await driftRun(full, { ...req, profile }, {
+  const run = await driftRun(full, { ...req, profile, stillness: recordStillness(full) }, {
     onProgress: (f, phase) => onProgress(f, phase === 'raw' ? 'raw-run' : 'compensated-run'),
     isCancelled: () => isCancelled(jobId),
     between: async () => {

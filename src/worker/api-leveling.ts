@@ -8,6 +8,7 @@ import { closeSession, getSession } from '../storage/session-store.ts';
 import { sessionRecording } from './api-sessions.ts';
 import { profileById } from './profiles.ts';
 import { guarded, type WorkerResult } from './result.ts';
+import { recordStillness } from './stillness-memo.ts';
 import { DataError } from '../core/errors.ts';
 import { WORKER_TEXTS as T } from './texts.ts';
 import type { MovingSpan, TimeSpan } from '../core/stillness/detect.ts';
@@ -154,7 +155,7 @@ export const levelingApi = {
       const rec = await sessionRecording(sessionId);
       const profile = opts.truthProfile ? truthProfileOf(rec) : await profileById(opts.profileId);
       // The same assembly as the CLI's `level` (core/leveling/level-run.ts): steps, stillness, angles.
-      const { steps, stillness: still } = levelRun(rec, { gravityMps2: opts.gravityMps2, profile, fileName: rec.meta.name, fromS: opts.fromS, toS: opts.toS });
+      const { steps, stillness: still } = levelRun(rec, { gravityMps2: opts.gravityMps2, profile, fileName: rec.meta.name, fromS: opts.fromS, toS: opts.toS, stillness: recordStillness(rec) });
       const truth = parseTruth(rec.meta.extra);
       return {
         sessionName: rec.meta.name ?? 'session',

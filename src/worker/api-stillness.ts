@@ -1,9 +1,10 @@
 import { minMaxEnvelope, type Envelope } from '../core/recording/decimate.ts';
 import { channelColumns } from '../core/recording/recording.ts';
-import { detectStillness, type StillnessReport } from '../core/stillness/detect.ts';
+import type { StillnessReport } from '../core/stillness/detect.ts';
 import type { StillnessView } from './api-leveling.ts';
 import { sessionRecording } from './api-sessions.ts';
 import { guarded, type WorkerResult } from './result.ts';
+import { recordStillness } from './stillness-memo.ts';
 
 /** A session's plot envelope and where the phone moved in it (the still-span picker's plot). */
 export interface SessionStillness {
@@ -22,7 +23,7 @@ export const stillnessApi = {
   sessionStillness(sessionId: string, buckets: number): Promise<WorkerResult<SessionStillness>> {
     return guarded(undefined, async () => {
       const rec = await sessionRecording(sessionId);
-      return { envelope: minMaxEnvelope(rec.timeS, channelColumns(rec), buckets), stillness: stillnessView(detectStillness(rec)) };
+      return { envelope: minMaxEnvelope(rec.timeS, channelColumns(rec), buckets), stillness: stillnessView(recordStillness(rec)) };
     });
   },
 };

@@ -13,6 +13,7 @@ import { recordLengthForFloor, type FloorRecordLength } from './record-length.ts
 import { chooseSpan, chooseSpanOf, uniformSeries, type UniformSeries } from './span.ts';
 import { tauGrid, type AllanEstimator, type TauSpec } from './tau-grid.ts';
 import { allanMotionNotes } from '../stillness/checks.ts';
+import type { StillnessReport } from '../stillness/detect.ts';
 import { allanScratch } from './wasm-kernel.ts';
 
 import { AllanCancelled, AXIS_NAMES, type AxisName } from './merge.ts';
@@ -36,6 +37,11 @@ export interface AllanOptions {
    * part's). Saves a full pass over the six channels per extra thread.
    */
   recordNotes?: boolean;
+  /**
+   * detectStillness(rec) when the caller has it already (the app's worker keeps one per session,
+   * worker/stillness-memo.ts): the record notes read it instead of scanning the six channels again.
+   */
+  stillness?: StillnessReport;
 }
 
 /** Chrome-style rounding of the samples to a step q, and what it means for the curve. */
@@ -148,7 +154,7 @@ export function analyzeAllan(
     notes.push(note, ...g.grid.notes);
   }
   if (options.calibration) notes.push(T('compensatedWith', { name: options.calibration.name ?? T('unnamedProfile') }));
-  if (options.recordNotes !== false) notes.push(...allanMotionNotes(rec, fromS, toS)); // issue 14: stillness
+  if (options.recordNotes !== false) notes.push(...allanMotionNotes(rec, fromS, toS, options.stillness)); // issue 14: stillness
   const axes = {} as Record<AxisName, AllanAxis>;
   wanted.forEach((name, k) => {
     const c = AXIS_NAMES.indexOf(name);

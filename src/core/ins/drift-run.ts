@@ -35,6 +35,8 @@ export interface DriftRunRequest {
   durationS?: number;
   /** When given, a second run compensates the data with it, and it predicts the raw drift. */
   profile?: CalibrationProfile;
+  /** detectStillness(rec), when the caller has it already (the app's worker: stillness-memo.ts). */
+  stillness?: StillnessReport;
 }
 
 export type DriftRunPhase = 'raw' | 'compensated';
@@ -65,7 +67,7 @@ export interface DriftRun {
 
 /** The drift test of `rec` as the request asks: both runs and the prediction (see the module doc). */
 export async function driftRun(rec: Recording, req: DriftRunRequest, hooks: DriftRunHooks = {}): Promise<DriftRun> {
-  const stillness = detectStillness(rec);
+  const stillness = req.stillness ?? detectStillness(rec);
   const used = firstSeconds(spanOf(rec, req.fromS, req.toS), req.durationS);
   // the table's times: as asked, or chosen from the run's length (report-times.ts; the app asks so)
   // the app's screen and the CLI alike: times from the run's length unless asked otherwise

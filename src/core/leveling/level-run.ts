@@ -16,6 +16,8 @@ export interface LevelRunRequest {
   toS?: number;
   /** For the problems' wording. */
   fileName?: string;
+  /** detectStillness(rec), when the caller has it already (the app's worker: stillness-memo.ts). */
+  stillness?: StillnessReport;
 }
 
 export interface LevelRun {
@@ -37,7 +39,7 @@ export function positionSteps(steps: readonly Step[]): Step[] {
 export function levelRun(rec: Recording, req: LevelRunRequest): LevelRun {
   const pos = positionSteps(rec.steps);
   const view: Recording = pos.length ? { ...rec, steps: pos } : rec;
-  const stillness = detectStillness(rec);
+  const stillness = req.stillness ?? detectStillness(rec);
   const steps = levelSteps(view, { gravityMps2: req.gravityMps2, profile: req.profile, fileName: req.fileName, fromS: req.fromS, toS: req.toS, stillness });
   return { steps, stillness };
 }
