@@ -12,6 +12,7 @@ import { CancelledError, checkCancelled, isCancelled, yieldToEvents } from './jo
 import { profileById } from './profiles.ts';
 import { guarded, type ProgressFn, type WorkerResult } from './result.ts';
 import { prepareStillness, recordStillness } from './stillness-memo.ts';
+import { movableRecording } from './movable-recording.ts';
 import { WORKER_TEXTS as T } from './texts.ts';
 
 /** What the Allan screen asks for (AllanOptions with a stored profile id instead of the profile). */
@@ -146,7 +147,9 @@ function runAnalysis(rec: Recording, options: AllanOptions, jobId: number, onPro
         finish();
         reject(new DataError({ text: T('allanStopped', { why: e.message || T('workerError') }) }));
       };
-      job.postMessage({ rec, options: { ...options, axes: groups[k], recordNotes: k === 0 } }); // merge keeps part 0's record notes
+      // moved, not cloned (movable-recording.ts); the merge keeps part 0's record notes
+      const own = movableRecording(rec);
+      job.postMessage({ rec: own.rec, options: { ...options, axes: groups[k], recordNotes: k === 0 } }, own.transfer);
     });
   });
 }
