@@ -109,8 +109,11 @@ function runAnalysis(rec: Recording, options: AllanOptions, jobId: number, onPro
   }
   const cores = (self as unknown as { navigator?: { hardwareConcurrency?: number } }).navigator?.hardwareConcurrency ?? 1;
   // ≥ 4: phones have 6–8 real cores; on 2 logical CPUs that are one hyperthreaded core the two
-  // memory-bound kernels measured no faster than one (2-vCPU Xeon, 2026-12-12).
-  const groups: (readonly AxisName[])[] = cores >= 4 ? [AXIS_NAMES.slice(0, 3), AXIS_NAMES.slice(3)] : [AXIS_NAMES];
+  // memory-bound kernels measured no faster than one (2-vCPU Xeon, 2026-12-12). A recording
+  // with each sensor on its own clock stays in one job: its notes name both clocks and each
+  // sensor's timing, which mergeAllanResults (first part's notes) would cut to one sensor's.
+  const split = cores >= 4 && !rec.native;
+  const groups: (readonly AxisName[])[] = split ? [AXIS_NAMES.slice(0, 3), AXIS_NAMES.slice(3)] : [AXIS_NAMES];
   const fractions = groups.map(() => 0);
   const jobs = groups.map(() => new Worker(new URL('./allan-job.ts', import.meta.url), { type: 'module' }));
   return new Promise<AllanResult>((resolve, reject) => {
@@ -147,11 +150,17 @@ function runAnalysis(rec: Recording, options: AllanOptions, jobId: number, onPro
         finish();
         reject(new DataError({ text: T('allanStopped', { why: e.message || T('workerError') }) }));
       };
-      // moved, not cloned (movable-recording.ts); the merge keeps part 0's record notes
-      const own = movableRecording(rec);
+      // moved, not cloned, and only the sensors of the job's axes (movable-recording.ts): the
+      // record notes read options.stillness; the merge keeps part 0's record notes
+      const own = movableRecording(rec, options.stillness ? sensorsOf(groups[k]) : undefined);
       job.postMessage({ rec: own.rec, options: { ...options, axes: groups[k], recordNotes: k === 0 } }, own.transfer);
     });
   });
+}
+
+/** The sensors whose samples Allan axes read: acc_* the accelerometer's, gyro_* the gyro's. */
+function sensorsOf(axes: readonly AxisName[]): ('acc' | 'gyro')[] {
+  return (['acc', 'gyro'] as const).filter((s) => axes.some((a) => a.startsWith(s)));
 }
 
 /** The noise truth in `meta.extra.truth` (example sessions), or null when absent or malformed. */

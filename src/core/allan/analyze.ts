@@ -146,8 +146,14 @@ export function analyzeAllan(
   } else {
     const rawColumns = channelColumns(part);
     if (options.calibration) part = compensateRecording(part, options.calibration);
-    const series = uniformSeries(part.timeS, channelColumns(part));
-    groups.push({ sensor: 'both', series, raw: rawColumns, grid: gridOf(series, taus, estimator), offset: 0, startS: fromS, endS: toS });
+    // Only the axes asked for go on the grid (a job of one sensor's axes may be handed the
+    // other sensor's columns empty: worker/movable-recording.ts); column c at index c.
+    const all = channelColumns(part);
+    const picked = uniformSeries(part.timeS, wanted.map((a) => all[AXIS_NAMES.indexOf(a)]));
+    const columns: Column[] = [];
+    wanted.forEach((a, j) => (columns[AXIS_NAMES.indexOf(a)] = picked.columns[j]));
+    const series = { ...picked, columns };
+    groups.push({ sensor: 'both', series, samples: picked.columns[0].length, raw: rawColumns, grid: gridOf(series, taus, estimator), offset: 0, startS: fromS, endS: toS });
   }
   for (const g of groups) {
     const note = g.sensor === 'both' ? g.series.note : T('sensorNote', { sensor: T(g.sensor === 'acc' ? 'sensorAcc' : 'sensorGyro'), note: g.series.note });
@@ -164,10 +170,10 @@ export function analyzeAllan(
       onProgress?.((k + f) / wanted.length);
     };
     const col = c - g.offset;
-    axes[name] = analyzeAxis(g.series.columns[col], g.raw[col], g.series.tau0S, g.grid.m, estimator, c < 3 ? 'm/s^2' : 'deg/s', allanScratch(g.series.columns[0].length + 1, g.grid.m.length), onPoint);
+    axes[name] = analyzeAxis(g.series.columns[col], g.raw[col], g.series.tau0S, g.grid.m, estimator, c < 3 ? 'm/s^2' : 'deg/s', allanScratch(g.samples + 1, g.grid.m.length), onPoint);
   });
   const main = groups[0];
-  const n = main.series.columns[0].length;
+  const n = main.samples;
   // n slots of τ0 last n·τ0 = last − first + τ0: the one definition of a duration (recording/duration.ts)
   const lengthS = n * main.series.tau0S;
   return {
@@ -198,6 +204,8 @@ export function analyzeAllan(
 interface SensorSeries {
   sensor: 'both' | 'acc' | 'gyro';
   series: UniformSeries;
+  /** Samples of each of its columns (on the grid). */
+  samples: number;
   raw: Column[];
   grid: { m: number[]; notes: CoreText[] };
   /** Index of the series' first column among the six axes. */
@@ -207,7 +215,7 @@ interface SensorSeries {
 }
 
 function gridOf(series: UniformSeries, taus: TauSpec, estimator: AllanEstimator) {
-  const n = series.columns[0].length;
+  const n = series.columns.find((c) => c)!.length;
   const grid = tauGrid(n, series.tau0S, taus, estimator);
   if (grid.m.length === 0) throw new DataError({ text: T('noTauFits', { n }), field: 'taus' });
   return grid;
@@ -228,7 +236,7 @@ function ownClockSeries(
   const raw = stream.values.map((c) => c.subarray(own.start, own.end) as Column);
   const cols = calibration ? compensateColumns(raw as Vec3Columns, sensor === 'acc' ? calibration.accel : calibration.gyro) : raw;
   const series = uniformSeries(timeS, cols);
-  return { sensor, series, raw, grid: gridOf(series, taus, estimator), offset: sensor === 'acc' ? 0 : 3, startS: timeS[0], endS: timeS[timeS.length - 1] };
+  return { sensor, series, samples: series.columns[0].length, raw, grid: gridOf(series, taus, estimator), offset: sensor === 'acc' ? 0 : 3, startS: timeS[0], endS: timeS[timeS.length - 1] };
 }
 
 /** What one sensor's own clock gave the analysis (imports with `Recording.native`). */
@@ -246,7 +254,7 @@ export interface AllanClock {
 function clockOf(g: SensorSeries): AllanClock {
   return {
     sample_rate_hz: 1 / g.series.tau0S,
-    samples: g.series.columns[0].length,
+    samples: g.samples,
     start_s: g.startS,
     end_s: g.endS,
     timing: g.series.timing,
