@@ -129,3 +129,25 @@ export async function plotChannels(
   });
   return div;
 }
+
+/**
+ * Draws a small figure of the session plot's shape off screen, once, and removes it: Plotly's
+ * first `newPlot` in a page compiles and warms most of its drawing code, ~0.3 of the ~0.4 s a
+ * session's plot took at 4× CPU throttle (issue 18 row 1b). Run by the sessions list's idle
+ * prefetch, so that a tap on a row pays for drawing its own data only.
+ */
+export async function warmChannelPlot(): Promise<void> {
+  const Plotly = await loadPlotly();
+  const div = h('div', { 'aria-hidden': 'true', style: 'position: fixed; left: -10000px; top: 0; width: 360px; visibility: hidden' });
+  document.body.append(div);
+  try {
+    const n = 32;
+    const env: Envelope = { timeS: Float64Array.from({ length: n }, (_, i) => i), values: Array.from({ length: 6 }, (_, c) => Float64Array.from({ length: n }, (_, i) => Math.sin(i + c))) };
+    const labels: ChannelPlotLabels = { accTitle: '·', gyroTitle: '·', timeAxis: '·' };
+    const traces = channelTraces(env, labels);
+    await Plotly.newPlot(div, traces as never, channelLayout(labels, traces.filter((d) => d.showlegend).map((d) => d.name), 360) as never, baseConfig as never);
+    Plotly.purge(div);
+  } finally {
+    div.remove();
+  }
+}

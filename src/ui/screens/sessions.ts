@@ -80,14 +80,15 @@ export const sessionsScreen: Screen = (root, ctx) => {
 /**
  * The likely next screen, a session and its plot, loaded while the student reads the list: the
  * session screen's chunk and Plotly (~1 MB to fetch, parse and run, ~0.2-0.4 s of a throttled
- * phone's main thread) once the page is idle, so a tap on a row waits for the plot's drawing only
+ * phone's main thread) once the page is idle, and Plotly's drawing code warmed by a small figure
+ * off screen (warmChannelPlot), so a tap on a row waits for drawing its own data only
  * (issue 18 row 1b). Once per page; a direct link to a session loads them with its route (shell.ts).
  */
 let prefetched = false;
 function prefetchSessionScreen(): void {
   if (prefetched) return;
   prefetched = true;
-  const load = () => void Promise.all([import('./session-detail.ts'), import('../plots/plotly.ts').then((m) => m.loadPlotly())])
+  const load = () => void Promise.all([import('./session-detail.ts'), import('../plots/channel-plot.ts').then((m) => m.warmChannelPlot())])
     .then(() => performance.mark('sessions:prefetched')) // read by the bench (bench/browser/app-open.ts)
     .catch(() => undefined); // offline without the chunks: the route loads them, or says so, on the tap
   if ('requestIdleCallback' in window) requestIdleCallback(load, { timeout: 2000 });
