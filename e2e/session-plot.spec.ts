@@ -71,3 +71,25 @@ test('the session plot: both sensors in one figure; a zoom in the gyro refines b
   await fig.locator('.legend .traces').first().click();
   await expect.poll(async () => (await figure(page)).visible).toEqual(['legendonly', true, true, 'legendonly', true, true]);
 });
+
+/**
+ * Issue 18: the list's idle prefetch draws a small figure off screen to warm Plotly
+ * (channel-plot.ts warmChannelPlot) and removes it: nothing of it stays in the page.
+ */
+test('the sessions list warms Plotly off screen and leaves no figure behind', async ({ page }) => {
+  const n = 600;
+  const csv = sessionCsvText({
+    timeS: Float64Array.from({ length: n }, (_, i) => i / 60),
+    accMps2: [new Float64Array(n), new Float64Array(n), new Float64Array(n).fill(9.8)],
+    gyroDps: [new Float64Array(n), new Float64Array(n), new Float64Array(n)],
+    steps: [], gaps: [], meta: { sourceFormat: 'inertial-lab-csv', name: 'warm check' },
+  });
+  await page.goto('./#/sessions');
+  await tid(page, 'import-file').setInputFiles({ name: 'warm.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
+  await tid(page, 'import-save').click();
+  await expect(tid(page, 'session-row').filter({ hasText: 'warm check' })).toBeVisible({ timeout: 20_000 });
+  await page.waitForFunction(() => performance.getEntriesByName('sessions:prefetched').length > 0, undefined, { timeout: 30_000 });
+  expect(await page.evaluate(() => document.querySelectorAll('.js-plotly-plot, .plot-container').length)).toBe(0);
+  // (Plotly's own text-measuring svg, off screen too, stays: every page that plots has it)
+  expect(await page.evaluate(() => document.querySelectorAll('body > div[aria-hidden="true"][style*="-10000px"]').length)).toBe(0);
+});
