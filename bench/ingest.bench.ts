@@ -41,6 +41,12 @@ async function appRows(r: Reporter): Promise<void> {
     r.report({ name: 'open an 8-h session\'s plot at 4× CPU throttle', value: f.openThrottledS, unit: 's', target: { op: '<=', value: 0.5 }, note });
     r.report({ name: 'open an 8-h session from a link (new document) at 4× CPU throttle', value: f.directThrottledS, unit: 's', note: 'navigation start → both plots drawn, median of 3; HTML, main chunk, route, Plotly and the database on the way' });
     r.report({ name: 'first open of an 8-h session without a pyramid (built and saved then)', value: f.firstOpenS, unit: 's', note: 'a recorder\'s session; imports and examples store theirs when saved' });
+    r.report({
+      name: 'Allan test of the 8-h session in the app: Run → result on the page',
+      value: f.allan.medianS,
+      unit: 's',
+      note: `median of 3 runs (${f.allan.runsS.map((x) => x.toFixed(2)).join(', ')} s), each a new job worker: its start and chunk, the recording moved to it, the octave analysis, the result back; Pixel 7 profile, 1×, one job (2 logical CPUs)`,
+    });
   } finally {
     server.close();
   }

@@ -9,6 +9,7 @@ import { createServer, type Server } from 'node:http';
 import { existsSync, readFileSync, statSync } from 'node:fs';
 import { extname, join, normalize } from 'node:path';
 import { chromium, devices, type Page } from 'playwright-core';
+import { allanRunInApp } from './allan-run.ts';
 
 export const APP_DIST = join('.cache', 'bench', 'app-dist');
 
@@ -134,6 +135,8 @@ export interface OpenFigures {
   /** The steps of the median open, at 1× and at 4×. */
   steps: OpenSteps;
   throttledSteps: OpenSteps;
+  /** The Allan test of the same session: Run → the job's result on the page (allan-run.ts). */
+  allan: { runsS: number[]; medianS: number };
 }
 
 /**
@@ -192,7 +195,8 @@ export async function sessionOpenBench(url: string, hours = 8, rateHz = 100, { i
       await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
     }
     const directThrottledS = direct.sort((a, b) => a - b)[1];
-    return { firstOpenS, openS: one.s, openThrottledS: four.s, directThrottledS, steps: one.steps, throttledSteps: four.steps };
+    const allan = await allanRunInApp(page, url, id);
+    return { firstOpenS, openS: one.s, openThrottledS: four.s, directThrottledS, steps: one.steps, throttledSteps: four.steps, allan };
   } finally {
     await browser.close();
   }
