@@ -47,6 +47,13 @@ async function appRows(r: Reporter): Promise<void> {
       unit: 's',
       note: `median of 3 runs (${f.allan.runsS.map((x) => x.toFixed(2)).join(', ')} s), each a new job worker: its start and chunk, the recording moved to it, the octave analysis, the result back; Pixel 7 profile, 1×, one job (2 logical CPUs)`,
     });
+    r.report({
+      name: 'Allan of the 8-h session: compute in the app\'s job worker (Chromium)',
+      value: f.allan.medianComputeS,
+      unit: 's',
+      target: { op: '<=', value: 0.5 },
+      note: `the same runs (${f.allan.computeS.map((x) => x.toFixed(2)).join(', ')} s): the job's receipt of the recording to its result, as it reports it (jobComputeS)`,
+    });
   } finally {
     server.close();
   }

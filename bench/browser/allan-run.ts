@@ -8,13 +8,23 @@
  */
 import type { Page } from 'playwright-core';
 
-export async function allanRunInApp(page: Page, url: string, sessionId: string): Promise<{ runsS: number[]; medianS: number }> {
+export interface AllanInApp {
+  /** Run → `allan-done`, s. */
+  runsS: number[];
+  medianS: number;
+  /** The analysis in the job itself (AllanSessionResult.jobComputeS), s: the same runs. */
+  computeS: number[];
+  medianComputeS: number;
+}
+
+export async function allanRunInApp(page: Page, url: string, sessionId: string): Promise<AllanInApp> {
   await page.goto('about:blank');
   await page.goto(`${url}#/allan/${sessionId}`);
   await page.waitForSelector('[data-testid="allan-span-proposal"][data-span-s]', { timeout: 120_000 });
   await page.waitForSelector('[data-testid="allan-span-plot"][data-state="ready"]', { timeout: 120_000 });
   await page.selectOption('[data-testid="allan-grid"]', 'octave');
   const runsS: number[] = [];
+  const computeS: number[] = [];
   for (let k = 0; k < 3; k++) {
     const s = await page.evaluate(async () => {
       const done = () => document.querySelector('[data-testid="allan-done"]');
@@ -36,6 +46,8 @@ export async function allanRunInApp(page: Page, url: string, sessionId: string):
     // the predict-first card is still up: Run is enabled again once the student has guessed
     await page.click('[data-testid="allan-guess-white_noise"]');
     await page.waitForSelector('[data-testid="allan-results-title"]');
+    computeS.push(Number(await page.getAttribute('[data-testid="allan-results"]', 'data-job-compute-s')));
   }
-  return { runsS, medianS: [...runsS].sort((a, b) => a - b)[1] };
+  const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[1];
+  return { runsS, medianS: median(runsS), computeS, medianComputeS: median(computeS) };
 }

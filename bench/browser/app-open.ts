@@ -9,7 +9,7 @@ import { createServer, type Server } from 'node:http';
 import { existsSync, readFileSync, statSync } from 'node:fs';
 import { extname, join, normalize } from 'node:path';
 import { chromium, devices, type Page } from 'playwright-core';
-import { allanRunInApp } from './allan-run.ts';
+import { allanRunInApp, type AllanInApp } from './allan-run.ts';
 
 export const APP_DIST = join('.cache', 'bench', 'app-dist');
 
@@ -136,7 +136,7 @@ export interface OpenFigures {
   steps: OpenSteps;
   throttledSteps: OpenSteps;
   /** The Allan test of the same session: Run → the job's result on the page (allan-run.ts). */
-  allan: { runsS: number[]; medianS: number };
+  allan: AllanInApp;
 }
 
 /**

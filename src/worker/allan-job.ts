@@ -10,13 +10,14 @@ import type { Recording } from '../core/recording/recording.ts';
  */
 export type AllanJobMessage =
   | { type: 'progress'; fraction: number }
-  | { type: 'done'; result: ReturnType<typeof analyzeAllan> }
+  | { type: 'done'; result: ReturnType<typeof analyzeAllan>; /** The analysis in this job, s (its own clock). */ computeS: number }
   | { type: 'error'; message: string; problem?: DataProblem };
 
 const post = (m: AllanJobMessage) => (self as unknown as { postMessage(m: AllanJobMessage): void }).postMessage(m);
 
 self.onmessage = (e: MessageEvent<{ rec: Recording; options: AllanOptions }>) => {
   try {
+    const t0 = performance.now();
     let last = -1;
     const result = analyzeAllan(e.data.rec, e.data.options, (fraction) => {
       // ~100 messages at most: one per τ point of six axes is plenty for a progress bar.
@@ -25,7 +26,7 @@ self.onmessage = (e: MessageEvent<{ rec: Recording; options: AllanOptions }>) =>
         post({ type: 'progress', fraction });
       }
     });
-    post({ type: 'done', result });
+    post({ type: 'done', result, computeS: (performance.now() - t0) / 1000 });
   } catch (err) {
     if (isDataError(err)) post({ type: 'error', message: describeProblem(err), problem: plainProblem(err) });
     else post({ type: 'error', message: err instanceof Error ? err.message : String(err) });

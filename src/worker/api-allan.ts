@@ -38,6 +38,12 @@ export interface AllanSessionResult {
   profileName: string | null;
   result: AllanResult;
   truth: AllanTruth | null;
+  /**
+   * Seconds the analysis itself took, in its job (the slower of two): from the job's receipt of
+   * the recording to its result, without the job's start or the moves. Read by the bench
+   * (bench/browser/allan-run.ts) from the results' `data-job-compute-s`.
+   */
+  jobComputeS: number;
 }
 
 /** The span analyzeAllan would use (the longest gap-free one within from/to), before running. */
@@ -88,13 +94,14 @@ async function allanSession(sessionId: string, opts: AllanRunOptions, jobId: num
   await yieldToEvents();
   checkCancelled(jobId);
   const options: AllanOptions = { taus: opts.taus, estimator: opts.estimator, fromS: opts.fromS, toS: opts.toS, calibration, stillness };
-  const result = await runAnalysis(rec, options, jobId, (f) => onProgress(0.02 + 0.98 * f, 'computing'));
+  const { result, computeS } = await runAnalysis(rec, options, jobId, (f) => onProgress(0.02 + 0.98 * f, 'computing'));
   onProgress(1, 'done');
   return {
     sessionName: rec.meta.name ?? 'session',
     profileName: calibration ? (calibration.name ?? 'calibration profile') : null,
     result,
     truth: allanTruth(rec.meta.extra),
+    jobComputeS: computeS,
   };
 }
 
@@ -103,9 +110,13 @@ async function allanSession(sessionId: string, opts: AllanRunOptions, jobId: num
  * gyro axes in two workers at once on devices with four cores or more, and cancel = terminate, at once. Without Worker it runs here, and a
  * cancel is seen only between steps (tests, old engines).
  */
-function runAnalysis(rec: Recording, options: AllanOptions, jobId: number, onProgress: (f: number) => void): Promise<AllanResult> {
+function runAnalysis(rec: Recording, options: AllanOptions, jobId: number, onProgress: (f: number) => void): Promise<{ result: AllanResult; computeS: number }> {
   if (typeof Worker !== 'function') {
-    return import('./in-thread-allan.ts').then((m) => m.analyzeInThread(rec, options, onProgress, () => isCancelled(jobId)));
+    return import('./in-thread-allan.ts').then(async (m) => {
+      const t0 = performance.now();
+      const result = await m.analyzeInThread(rec, options, onProgress, () => isCancelled(jobId));
+      return { result, computeS: (performance.now() - t0) / 1000 };
+    });
   }
   const cores = (self as unknown as { navigator?: { hardwareConcurrency?: number } }).navigator?.hardwareConcurrency ?? 1;
   // ≥ 4: phones have 6–8 real cores; on 2 logical CPUs that are one hyperthreaded core the two
@@ -116,8 +127,9 @@ function runAnalysis(rec: Recording, options: AllanOptions, jobId: number, onPro
   const groups: (readonly AxisName[])[] = split ? [AXIS_NAMES.slice(0, 3), AXIS_NAMES.slice(3)] : [AXIS_NAMES];
   const fractions = groups.map(() => 0);
   const jobs = groups.map(() => new Worker(new URL('./allan-job.ts', import.meta.url), { type: 'module' }));
-  return new Promise<AllanResult>((resolve, reject) => {
+  return new Promise<{ result: AllanResult; computeS: number }>((resolve, reject) => {
     const parts: AllanResult[] = [];
+    let computeS = 0;
     const finish = () => {
       clearInterval(poll);
       for (const j of jobs) j.terminate();
@@ -141,9 +153,10 @@ function runAnalysis(rec: Recording, options: AllanOptions, jobId: number, onPro
           return reject(m.problem ? new DataError(m.problem) : new Error(m.message));
         }
         parts[k] = m.result; // in group order, whichever finishes first: the merge keeps part 0's record notes
+        computeS = Math.max(computeS, m.computeS);
         if (parts.filter(Boolean).length === jobs.length) {
           finish();
-          resolve(mergeAllanResults(parts));
+          resolve({ result: mergeAllanResults(parts), computeS });
         }
       };
       job.onerror = (e) => {

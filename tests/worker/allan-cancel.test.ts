@@ -34,7 +34,7 @@ class SlowAllanWorker {
   postMessage(m: { rec: Recording; options: AllanOptions }) {
     const queue: AllanJobMessage[] = [];
     const result = analyzeAllan(m.rec, m.options, (fraction) => queue.push({ type: 'progress', fraction }));
-    queue.push({ type: 'done', result });
+    queue.push({ type: 'done', result, computeS: 0.3 });
     this.timer = setInterval(() => {
       const next = queue.shift();
       if (!next || this.terminated) return this.stop();

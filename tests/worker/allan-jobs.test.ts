@@ -18,6 +18,9 @@ const g = globalThis as Record<string, unknown>;
 
 class RecordingJob {
   static made: RecordingJob[] = [];
+  /** The second job's answer, which the first one waits for (so the quicker job answers last). */
+  static secondDone: () => void = () => undefined;
+  static second = new Promise<void>((ok) => (RecordingJob.secondDone = ok));
   onmessage: ((e: { data: AllanJobMessage }) => void) | null = null;
   onerror: ((e: { message: string }) => void) | null = null;
   handed?: { rec: Recording; options: AllanOptions; transfer: ArrayBuffer[] };
@@ -28,7 +31,14 @@ class RecordingJob {
     // as a structured clone would: the job sees copies, never the sender's arrays
     this.handed = { ...structuredClone(m), transfer };
     const result = analyzeAllan(this.handed.rec, this.handed.options);
-    setTimeout(() => this.onmessage?.({ data: { type: 'done', result } }), 0);
+    // the job's own time, as allan-job.ts reports it; the main worker keeps the slower job's.
+    // With two jobs the first one (the accelerometer's) is the quicker and answers last.
+    const first = RecordingJob.made.indexOf(this) === 0;
+    const computeS = first ? 0.25 : 0.75;
+    const deliver = () => this.onmessage?.({ data: { type: 'done', result, computeS } });
+    if (!first) setTimeout(() => (deliver(), RecordingJob.secondDone()), 0);
+    else if (RecordingJob.made.length > 1) void RecordingJob.second.then(() => setTimeout(deliver, 0));
+    else setTimeout(deliver, 0);
   }
   terminate() {}
 }
@@ -37,6 +47,7 @@ afterEach(() => {
   delete g.Worker;
   delete g.navigator;
   RecordingJob.made = [];
+  RecordingJob.second = new Promise<void>((ok) => (RecordingJob.secondDone = ok));
 });
 
 function withCores(n: number) {
@@ -61,9 +72,10 @@ async function stored(seed: number, ownClocks = false) {
   return { id: s.id, rec: await readRecording(db, s.id) };
 }
 
-async function runAllan(id: string) {
+async function runAllan(id: string, jobComputeS?: number) {
   const res = await api.allanSession(id, { taus: 'octave' }, 900 + RecordingJob.made.length, () => undefined);
   if (!res.ok) throw new Error(res.message);
+  if (jobComputeS !== undefined) expect(res.value.jobComputeS).toBe(jobComputeS);
   return res.value.result;
 }
 
@@ -71,7 +83,7 @@ describe('the Allan jobs get the recording moved, and only what they read', () =
   it('four cores: two jobs, the accelerometer\'s samples to one, the gyro\'s to the other; the same result as one analysis', async () => {
     withCores(8);
     const { id, rec } = await stored(61);
-    const result = await runAllan(id);
+    const result = await runAllan(id, 0.75); // the slower of the two jobs
     expect(RecordingJob.made).toHaveLength(2);
     const [accJob, gyroJob] = RecordingJob.made.map((j) => j.handed!);
     expect(accJob.options.axes).toEqual(['acc_x', 'acc_y', 'acc_z']);
@@ -99,7 +111,7 @@ describe('the Allan jobs get the recording moved, and only what they read', () =
   it('two cores: one job, the whole recording moved', async () => {
     withCores(2);
     const { id, rec } = await stored(63);
-    const result = await runAllan(id);
+    const result = await runAllan(id, 0.25);
     expect(RecordingJob.made).toHaveLength(1);
     const job = RecordingJob.made[0].handed!;
     expect(job.transfer).toHaveLength(7);

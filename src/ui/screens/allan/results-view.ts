@@ -63,6 +63,7 @@ export function renderAllanResults(box: HTMLElement, input: AllanResultsInput): 
     } }, t('exportPlot')));
 
   const moved = motionNotice(r.notes);
+  box.dataset.jobComputeS = String(value.jobComputeS); // for the bench (bench/browser/allan-run.ts)
   box.dataset.state = moved ? 'moved' : 'still';
   replaceChildren(box,
     h('h3', { testid: 'allan-results-title' }, fill(t('resultsTitle'), { name: userText(value.sessionName) })),
