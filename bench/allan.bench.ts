@@ -11,6 +11,7 @@ import { serialize } from 'node:v8';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { analyzeAllan } from '../src/core/allan/analyze.ts';
+import { prepareSpan } from '../src/core/allan/span.ts';
 import { formatSessionCsv } from '../src/core/csv/session-csv-format.ts';
 import { createRng } from '../src/core/random/seeded.ts';
 import { detectStillness } from '../src/core/stillness/detect.ts';
@@ -93,12 +94,14 @@ function wallS(cmd: string, args: string[], cpu?: number[]): number {
 export default async function allanBench(r: Reporter): Promise<void> {
   const load = () => `load average ${loadavg()[0].toFixed(1)} on ${cpus().length} cores`;
   const rec = staticRecord(8, 100, 1);
-  // what the app's job gets with the record: the session's stillness report (worker/stillness-memo.ts)
+  // what the app's job gets with the record: the session's stillness report and the proposal's
+  // span and timing (worker/stillness-memo.ts, span-memo.ts)
   const stillness = detectStillness(rec);
+  const prepared = prepareSpan(rec);
   const cpuS: number[] = [];
   const core = await timeRuns(() => {
     const c0 = process.cpuUsage();
-    analyzeAllan(rec, { taus: 'octave', stillness });
+    analyzeAllan(rec, { taus: 'octave', stillness, prepared });
     const c = process.cpuUsage(c0);
     cpuS.push((c.user + c.system) / 1e6);
   }, 3);
@@ -122,11 +125,12 @@ export default async function allanBench(r: Reporter): Promise<void> {
   // The app's Allan worker is one-shot (worker/api-allan.ts): every analysis runs in a fresh
   // isolate, before V8 has optimized anything. The same analysis, once per fresh Node process:
   // (a) all of it, the record's stillness included; (b) as the app's job runs it on Run: the
-  // worker hands over the stillness report the Allan screen's still-span picker computed
-  // (worker/stillness-memo.ts), v8-serialized here as postMessage clones it.
+  // worker hands over the stillness report the Allan screen's still-span picker computed and the
+  // span proposal's span and timing (worker/stillness-memo.ts, span-memo.ts), v8-serialized here
+  // as postMessage clones them.
   const reportPath = join(cacheDir, 'allan-8h-stillness.bin');
   mkdirSync(cacheDir, { recursive: true });
-  writeFileSync(reportPath, serialize(stillness));
+  writeFileSync(reportPath, serialize({ stillness, prepared }));
   const freshRuns = (args: string[]) => {
     const runs: { wallS: number; cpuS: number }[] = [];
     for (let k = 0; k < 3; k++) {
@@ -145,7 +149,7 @@ export default async function allanBench(r: Reporter): Promise<void> {
   });
   const job = freshRuns([reportPath]);
   r.report({
-    name: 'allan: the app\'s Allan job on Run: fresh worker, 8 h, the session\'s stillness handed over',
+    name: 'allan: the app\'s Allan job on Run: fresh worker, 8 h, stillness and span handed over',
     value: median(job.map((f) => f.wallS)),
     unit: 's',
     target: { op: '<=', value: 0.5 },

@@ -13,6 +13,7 @@ import { profileById } from './profiles.ts';
 import { guarded, type ProgressFn, type WorkerResult } from './result.ts';
 import { prepareStillness, recordStillness } from './stillness-memo.ts';
 import { movableRecording } from './movable-recording.ts';
+import { prepareSpanLater, recordSpan } from './span-memo.ts';
 import { WORKER_TEXTS as T } from './texts.ts';
 
 /** What the Allan screen asks for (AllanOptions with a stored profile id instead of the profile). */
@@ -68,7 +69,9 @@ export const allanApi = {
     return guarded(undefined, async () => {
       const rec = await sessionRecording(sessionId);
       const span = chooseSpan(rec, fromS, toS);
-      prepareStillness(rec); // for the Run that follows (its record notes)
+      // for the Run that follows: its record notes, and its span and timing
+      prepareStillness(rec);
+      if (!rec.native) prepareSpanLater(rec, fromS, toS, span);
       const t = rec.timeS;
       return {
         start_s: t[span.start],
@@ -91,9 +94,11 @@ async function allanSession(sessionId: string, opts: AllanRunOptions, jobId: num
   checkCancelled(jobId);
   // the record notes' stillness: ready when the span proposal ran (prepareStillness), else here
   const stillness = recordStillness(rec);
+  // the span and its timing: made by the proposal for these From/To (span-memo.ts), else here
+  const prepared = rec.native ? undefined : recordSpan(rec, opts.fromS, opts.toS);
   await yieldToEvents();
   checkCancelled(jobId);
-  const options: AllanOptions = { taus: opts.taus, estimator: opts.estimator, fromS: opts.fromS, toS: opts.toS, calibration, stillness };
+  const options: AllanOptions = { taus: opts.taus, estimator: opts.estimator, fromS: opts.fromS, toS: opts.toS, calibration, stillness, prepared };
   const { result, computeS } = await runAnalysis(rec, options, jobId, (f) => onProgress(0.02 + 0.98 * f, 'computing'));
   onProgress(1, 'done');
   return {

@@ -1,6 +1,7 @@
 import 'fake-indexeddb/auto';
 import { afterEach, describe, expect, it } from 'vitest';
 import { analyzeAllan, type AllanOptions } from '../../src/core/allan/analyze.ts';
+import { chooseSpan } from '../../src/core/allan/span.ts';
 import type { Recording } from '../../src/core/recording/recording.ts';
 import { labDb } from '../../src/storage/db.ts';
 import { readRecording, saveRecordingAsSession } from '../../src/storage/session-store.ts';
@@ -93,6 +94,9 @@ describe('the Allan jobs get the recording moved, and only what they read', () =
     expect(gyroJob.rec.accMps2.map((c) => c.length)).toEqual([0, 0, 0]);
     expect(accJob.transfer).toHaveLength(4); // the time and three channels, moved
     expect(accJob.options.stillness).toBeDefined();
+    // the span and its timing made in the worker (span-memo.ts), the same for both jobs
+    expect(accJob.options.prepared?.span).toEqual(chooseSpan(rec));
+    expect(gyroJob.options.prepared).toEqual(accJob.options.prepared);
     expect(JSON.stringify(result)).toBe(JSON.stringify(analyzeAllan(rec, { taus: 'octave' })));
   });
 
@@ -102,6 +106,7 @@ describe('the Allan jobs get the recording moved, and only what they read', () =
     const result = await runAllan(id);
     expect(RecordingJob.made).toHaveLength(1);
     const job = RecordingJob.made[0].handed!;
+    expect(job.options.prepared).toBeUndefined(); // each stream has a span of its own
     expect(job.rec.native!.gyro.values[1]).toEqual(rec.native!.gyro.values[1]);
     expect(job.rec.accMps2[0]).toEqual(rec.accMps2[0]);
     expect(JSON.stringify(result)).toBe(JSON.stringify(analyzeAllan(rec, { taus: 'octave' })));

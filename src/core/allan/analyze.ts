@@ -10,7 +10,7 @@ import { allanConfidence, type ConfidenceMethod } from './confidence.ts';
 import { identifyNoise, type Coefficients, type ValleyReading } from './noise-id.ts';
 import type { RateUnit } from './noise-terms.ts';
 import { recordLengthForFloor, type FloorRecordLength } from './record-length.ts';
-import { chooseSpan, chooseSpanOf, uniformSeries, type UniformSeries } from './span.ts';
+import { chooseSpan, chooseSpanOf, uniformSeries, type PreparedSpan, type UniformSeries } from './span.ts';
 import { tauGrid, type AllanEstimator, type TauSpec } from './tau-grid.ts';
 import { allanMotionNotes } from '../stillness/checks.ts';
 import type { StillnessReport } from '../stillness/detect.ts';
@@ -42,6 +42,12 @@ export interface AllanOptions {
    * worker/stillness-memo.ts): the record notes read it instead of scanning the six channels again.
    */
   stillness?: StillnessReport;
+  /**
+   * prepareSpan(rec, fromS, toS) when the caller has it (the app's worker makes it with the span
+   * proposal): the span and its timing are not worked out again. Used only when its from/to are
+   * these options' and the recording is on one timeline (own-clock streams have a span each).
+   */
+  prepared?: PreparedSpan;
 }
 
 /** Chrome-style rounding of the samples to a step q, and what it means for the curve. */
@@ -123,7 +129,8 @@ export function analyzeAllan(
 ): AllanResult {
   const estimator = options.estimator ?? 'overlapping';
   const taus = options.taus ?? 'octave';
-  const span = chooseSpan(rec, options.fromS, options.toS);
+  const prepared = options.prepared && !rec.native && options.prepared.fromS === options.fromS && options.prepared.toS === options.toS ? options.prepared : undefined;
+  const span = prepared?.span ?? chooseSpan(rec, options.fromS, options.toS);
   const n0 = span.end - span.start;
   if (n0 < 5) {
     throw new DataError({ text: T('spanTooShort', { n: n0 }) });
@@ -149,7 +156,7 @@ export function analyzeAllan(
     // Only the axes asked for go on the grid (a job of one sensor's axes may be handed the
     // other sensor's columns empty: worker/movable-recording.ts); column c at index c.
     const all = channelColumns(part);
-    const picked = uniformSeries(part.timeS, wanted.map((a) => all[AXIS_NAMES.indexOf(a)]));
+    const picked = uniformSeries(part.timeS, wanted.map((a) => all[AXIS_NAMES.indexOf(a)]), prepared?.timing);
     const columns: Column[] = [];
     wanted.forEach((a, j) => (columns[AXIS_NAMES.indexOf(a)] = picked.columns[j]));
     const series = { ...picked, columns };

@@ -2,7 +2,7 @@ import type { CoreText } from '../text.ts';
 import { ALLAN_TEXTS as T } from './texts.ts';
 import { DataError } from '../errors.ts';
 import { indexRange, type Column, type Gap, type Recording } from '../recording/recording.ts';
-import { analyzeTiming, assignSlots, detectTimestampGaps, mergeGaps } from '../recording/timing.ts';
+import { analyzeTiming, assignSlots, detectTimestampGaps, mergeGaps, type TimingStats } from '../recording/timing.ts';
 import { recordDurationS } from '../recording/duration.ts';
 
 /** The gap-free stretch of a recording an Allan analysis uses, and why. */
@@ -24,6 +24,22 @@ export interface SpanChoice {
  */
 export function chooseSpan(rec: Recording, fromS?: number, toS?: number): SpanChoice {
   return chooseSpanOf(rec.timeS, rec.gaps, fromS, toS);
+}
+
+/**
+ * What analyzeAllan works out from the timestamps alone before it looks at a sample, for a
+ * recording on one timeline: the span (chooseSpan) and the timing of its stamps (analyzeTiming).
+ * The app's worker makes it with the span proposal and hands it to the job (AllanOptions.prepared).
+ */
+export interface PreparedSpan {
+  fromS?: number;
+  toS?: number;
+  span: SpanChoice;
+  timing: TimingStats;
+}
+
+export function prepareSpan(rec: Recording, fromS?: number, toS?: number, span = chooseSpan(rec, fromS, toS)): PreparedSpan {
+  return { fromS, toS, span, timing: analyzeTiming(rec.timeS, span.start, span.end) };
 }
 
 /** chooseSpan for any stream: its timestamps and the gaps known from events. */
@@ -91,10 +107,11 @@ export const IRREGULAR_SCATTER = 0.25;
  * whose stamps scatter by more than IRREGULAR_SCATTER periods about any clock are linearly
  * interpolated onto a uniform grid instead (a low-pass at the shortest τ, said in the note).
  */
-export function uniformSeries(timeS: Float64Array, columns: Column[]): UniformSeries {
+export function uniformSeries(timeS: Float64Array, columns: Column[], known?: TimingStats): UniformSeries {
   const count = timeS.length;
   if (count < 2) throw new DataError({ text: T('spanTooFewSamples'), field: 'time_s' });
-  const timing = analyzeTiming(timeS, 0, count);
+  // `known`: analyzeTiming of these very timestamps, when the caller has it (AllanOptions.prepared)
+  const timing = known ?? analyzeTiming(timeS, 0, count);
   const T0 = timing.periodS;
   const c = timing.counts;
   const pct = ((100 * timing.jitterS) / T0).toFixed(2);
