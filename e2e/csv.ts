@@ -1,5 +1,6 @@
 import { expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
+import { sessionCsvText } from '../src/core/csv/session-csv-format.ts';
 
 /**
  * The one CSV reader of the e2e specs: RFC 4180 fields (quotes, doubled quotes, commas inside
@@ -61,4 +62,17 @@ export async function downloadCsv(page: Page, testid: string): Promise<CsvFile> 
   const [d] = await Promise.all([page.waitForEvent('download'), page.locator(`[data-testid="${testid}"]`).click()]);
   expect(d.suggestedFilename()).toMatch(/\.csv$/);
   return readCsv(readFileSync((await d.path())!, 'utf8'));
+}
+
+/**
+ * An app CSV of a phone lying flat and still (+g on z, nothing else) for `n` samples at 60 Hz,
+ * named `name`: the smallest session a spec can import to have one.
+ */
+export function flatPhoneCsv(n: number, name: string): string {
+  return sessionCsvText({
+    timeS: Float64Array.from({ length: n }, (_, i) => i / 60),
+    accMps2: [new Float64Array(n), new Float64Array(n), new Float64Array(n).fill(9.8)],
+    gyroDps: [new Float64Array(n), new Float64Array(n), new Float64Array(n)],
+    steps: [], gaps: [], meta: { sourceFormat: 'inertial-lab-csv', name },
+  });
 }

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { sessionCsvText } from '../src/core/csv/session-csv-format.ts';
+import { flatPhoneCsv } from './csv.ts';
 import { tid } from './support.ts';
 
 test('the app loads offline after one visit, lazily loaded screens included', async ({ page, context }) => {
@@ -20,13 +20,7 @@ test('the app loads offline after one visit, lazily loaded screens included', as
     await expect(page.locator('main h2')).toBeVisible();
   }
   // the worker, the importer and the lazily loaded Plotly chunk all come from the cache
-  const n = 120;
-  const csv = sessionCsvText({
-    timeS: Float64Array.from({ length: n }, (_, i) => i / 60),
-    accMps2: [new Float64Array(n), new Float64Array(n), new Float64Array(n).fill(9.8)],
-    gyroDps: [new Float64Array(n), new Float64Array(n), new Float64Array(n)],
-    steps: [], gaps: [], meta: { sourceFormat: 'inertial-lab-csv', name: 'offline import' },
-  });
+  const csv = flatPhoneCsv(120, 'offline import');
   await tid(page, 'tab-sessions').click();
   await tid(page, 'import-file').setInputFiles({ name: 'offline.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
   await tid(page, 'import-save').click();

@@ -1,5 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { sessionCsvText } from '../src/core/csv/session-csv-format.ts';
+import { flatPhoneCsv } from './csv.ts';
 import { tid } from './support.ts';
 
 /** Plotly's state of the session figure (the graph div's data and full layout). */
@@ -77,13 +78,7 @@ test('the session plot: both sensors in one figure; a zoom in the gyro refines b
  * (channel-plot.ts warmChannelPlot) and removes it: nothing of it stays in the page.
  */
 test('the sessions list warms Plotly off screen and leaves no figure behind', async ({ page }) => {
-  const n = 600;
-  const csv = sessionCsvText({
-    timeS: Float64Array.from({ length: n }, (_, i) => i / 60),
-    accMps2: [new Float64Array(n), new Float64Array(n), new Float64Array(n).fill(9.8)],
-    gyroDps: [new Float64Array(n), new Float64Array(n), new Float64Array(n)],
-    steps: [], gaps: [], meta: { sourceFormat: 'inertial-lab-csv', name: 'warm check' },
-  });
+  const csv = flatPhoneCsv(600, 'warm check');
   await page.goto('./#/sessions');
   await tid(page, 'import-file').setInputFiles({ name: 'warm.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
   await tid(page, 'import-save').click();
