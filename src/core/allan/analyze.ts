@@ -160,7 +160,8 @@ export function analyzeAllan(
     const columns: Column[] = [];
     wanted.forEach((a, j) => (columns[AXIS_NAMES.indexOf(a)] = picked.columns[j]));
     const series = { ...picked, columns };
-    groups.push({ sensor: 'both', series, samples: picked.columns[0].length, raw: rawColumns, grid: gridOf(series, taus, estimator), offset: 0, startS: fromS, endS: toS });
+    const samples = picked.columns[0].length;
+    groups.push({ sensor: 'both', series, samples, raw: rawColumns, grid: gridOf(samples, series, taus, estimator), offset: 0, startS: fromS, endS: toS });
   }
   for (const g of groups) {
     const note = g.sensor === 'both' ? g.series.note : T('sensorNote', { sensor: T(g.sensor === 'acc' ? 'sensorAcc' : 'sensorGyro'), note: g.series.note });
@@ -221,8 +222,8 @@ interface SensorSeries {
   endS: number;
 }
 
-function gridOf(series: UniformSeries, taus: TauSpec, estimator: AllanEstimator) {
-  const n = series.columns.find((c) => c)!.length;
+/** The τ grid of a series of n samples. */
+function gridOf(n: number, series: UniformSeries, taus: TauSpec, estimator: AllanEstimator) {
   const grid = tauGrid(n, series.tau0S, taus, estimator);
   if (grid.m.length === 0) throw new DataError({ text: T('noTauFits', { n }), field: 'taus' });
   return grid;
@@ -243,7 +244,8 @@ function ownClockSeries(
   const raw = stream.values.map((c) => c.subarray(own.start, own.end) as Column);
   const cols = calibration ? compensateColumns(raw as Vec3Columns, sensor === 'acc' ? calibration.accel : calibration.gyro) : raw;
   const series = uniformSeries(timeS, cols);
-  return { sensor, series, samples: series.columns[0].length, raw, grid: gridOf(series, taus, estimator), offset: sensor === 'acc' ? 0 : 3, startS: timeS[0], endS: timeS[timeS.length - 1] };
+  const samples = series.columns[0].length;
+  return { sensor, series, samples, raw, grid: gridOf(samples, series, taus, estimator), offset: sensor === 'acc' ? 0 : 3, startS: timeS[0], endS: timeS[timeS.length - 1] };
 }
 
 /** What one sensor's own clock gave the analysis (imports with `Recording.native`). */
